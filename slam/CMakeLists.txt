@@ -5,6 +5,7 @@ add_library(mrslam_slam
   multi_resolution_map.cc
   pose_graph.cc
   scan_matcher.cc
+  scan_to_scan_matcher.cc
   slam_processor.cc)
 target_include_directories(mrslam_slam PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mrslam_slam PUBLIC mrslam::common Eigen3::Eigen)

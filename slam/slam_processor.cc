@@ -40,6 +40,7 @@ SlamProcessor::SlamProcessor(const SlamOptions& options)
       matcher_(options.matcher),
       loop_closer_(options.loop_closure, options.matcher),
       graph_(options.pose_graph),
+      scan_to_scan_(options.local_constraints.matcher),
       translation_scale_{options.calibration_prior_m * options.calibration_prior_m,
                          options.calibration_prior_m * options.calibration_prior_m,
                          options.calibration_max_scale},
@@ -201,26 +202,78 @@ void SlamProcessor::InsertBeams(const std::vector<Eigen::Vector2d>& hits,
 
 void SlamProcessor::AddNode(const Rigid2& pose) {
   node_scans_.push_back({hits_robot_, no_return_robot_});
-  map_node_poses_.push_back(pose);
-  const int node = graph_.AddNode(pose);
+  if (options_.local_constraints.enabled) prepared_scans_.push_back(scan_to_scan_.Prepare(hits_robot_));
+  const int node = graph_.num_nodes();
   ++counters_.nodes;
-  if (node > 0) {
-    PoseConstraint sequential;
-    sequential.from = node - 1;
-    sequential.to = node;
-    sequential.relative = map_node_poses_[node - 1].inverse() * pose;
-    const double d = sequential.relative.translation().norm();
-    const double t = options_.node_translation_stddev + options_.node_translation_fraction * d;
-    const double a = options_.node_rotation_stddev +
-                     options_.node_rotation_fraction * std::abs(sequential.relative.angle()) +
-                     options_.node_rotation_per_metre * d;
-    sequential.information =
-        Eigen::Vector3d(1.0 / (t * t), 1.0 / (t * t), 1.0 / (a * a)).asDiagonal();
-    graph_.AddConstraint(sequential);
+  if (node == 0) {
+    graph_.AddNode(pose);
+    map_node_poses_.push_back(pose);
+    return;
   }
-  if (node % options_.loop_closure.every_n_nodes == 0 && TryLoopClosure(node)) {
-    OptimizeAndRebuild();
+  PoseConstraint sequential;
+  sequential.from = node - 1;
+  sequential.to = node;
+  sequential.relative = map_node_poses_[node - 1].inverse() * pose;
+  // The graph may have moved the previous node since the map last had it.
+  graph_.AddNode(graph_.pose(node - 1) * sequential.relative);
+  map_node_poses_.push_back(pose);
+  const double d = sequential.relative.translation().norm();
+  const double t = options_.node_translation_stddev + options_.node_translation_fraction * d;
+  const double a = options_.node_rotation_stddev +
+                   options_.node_rotation_fraction * std::abs(sequential.relative.angle()) +
+                   options_.node_rotation_per_metre * d;
+  sequential.information =
+      Eigen::Vector3d(1.0 / (t * t), 1.0 / (t * t), 1.0 / (a * a)).asDiagonal();
+  graph_.AddConstraint(sequential);
+  const bool local = options_.local_constraints.enabled && AddLocalConstraints(node);
+  const bool closed = node % options_.loop_closure.every_n_nodes == 0 && TryLoopClosure(node);
+  if (local || closed) OptimizeAndRebuild();
+}
+
+bool SlamProcessor::AddLocalConstraints(int node) {
+  const LocalConstraintOptions& o = options_.local_constraints;
+  const Rigid2& at = graph_.pose(node);
+  std::vector<int> candidates;
+  for (int i = 0; i + o.min_node_gap <= node; ++i) {
+    if ((graph_.pose(i).translation() - at.translation()).norm() <= o.search_radius) {
+      candidates.push_back(i);
+    }
   }
+  if (candidates.empty() || o.max_per_node <= 0) return false;
+  // Spread over the candidates' ages: the oldest ties the node closest to the map origin.
+  std::vector<int> chosen;
+  const int count = static_cast<int>(candidates.size());
+  if (count <= o.max_per_node) {
+    chosen = candidates;
+  } else {
+    for (int k = 0; k < o.max_per_node; ++k) {
+      const int index = o.max_per_node == 1 ? 0 : k * (count - 1) / (o.max_per_node - 1);
+      if (chosen.empty() || chosen.back() != candidates[index]) chosen.push_back(candidates[index]);
+    }
+  }
+  bool added = false;
+  for (const int other : chosen) {
+    ++counters_.local_matches;
+    const Rigid2 initial = graph_.pose(other).inverse() * at;
+    const std::optional<ScanToScanMatch> match =
+        scan_to_scan_.Match(prepared_scans_[other], prepared_scans_[node], initial);
+    if (!match) continue;
+    PoseConstraint constraint;
+    constraint.from = other;
+    constraint.to = node;
+    constraint.relative = match->relative;
+    constraint.robust = true;
+    // The match's covariance is in the older node's frame; the error is in the new node's.
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    rotation.topLeftCorner<2, 2>() = match->relative.rotation().toRotationMatrix();
+    const Eigen::Matrix3d covariance = rotation.transpose() * match->covariance * rotation;
+    constraint.information = o.information_scale * covariance.inverse();
+    if (!constraint.information.allFinite()) continue;
+    graph_.AddConstraint(constraint);
+    ++counters_.local_constraints;
+    added = true;
+  }
+  return added;
 }
 
 bool SlamProcessor::TryLoopClosure(int node) {
@@ -265,14 +318,22 @@ bool SlamProcessor::TryLoopClosure(int node) {
 void SlamProcessor::OptimizeAndRebuild() {
   graph_.Optimize();
   // Against the poses the map was built with, so that small moves cannot add up unseen.
-  bool moved = false;
-  for (size_t i = 0; i < map_node_poses_.size() && !moved; ++i) {
+  bool moved = false, urgent = false;
+  for (size_t i = 0; i < map_node_poses_.size() && !urgent; ++i) {
     const Rigid2 change = map_node_poses_[i].inverse() * graph_.pose(static_cast<int>(i));
-    moved = change.translation().norm() > options_.rebuild_min_translation ||
-            std::abs(change.angle()) > options_.rebuild_min_angle;
+    const double distance = change.translation().norm();
+    const double angle = std::abs(change.angle());
+    moved = moved || distance > options_.rebuild_min_translation ||
+            angle > options_.rebuild_min_angle;
+    urgent = distance > options_.rebuild_urgent_translation ||
+             angle > options_.rebuild_urgent_angle;
   }
-  if (!moved) return;
+  const int newest = graph_.num_nodes() - 1;
+  if (!moved || (!urgent && newest - last_rebuild_node_ < options_.rebuild_min_node_interval)) {
+    return;
+  }
   ++counters_.map_rebuilds;
+  last_rebuild_node_ = newest;
   map_ = MultiResolutionMap(options_.map);
   for (int i = 0; i < graph_.num_nodes(); ++i) {
     InsertBeams(node_scans_[i].hits, node_scans_[i].no_returns, graph_.pose(i), &map_);
@@ -282,6 +343,16 @@ void SlamProcessor::OptimizeAndRebuild() {
   pose_.pose = correction * pose_.pose;
   last_update_pose_ = correction * last_update_pose_;
   map_node_poses_ = graph_.poses();
+}
+
+void SlamProcessor::Publish() {
+  published_ = pose_;
+  if (map_node_poses_.empty()) return;
+  const Rigid2 correction = graph_.poses().back() * map_node_poses_.back().inverse();
+  published_.pose = correction * pose_.pose;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  rotation.topLeftCorner<2, 2>() = correction.rotation().toRotationMatrix();
+  published_.covariance = rotation * pose_.covariance * rotation.transpose();
 }
 
 ScanOutcome SlamProcessor::AddScan(const LaserScan& scan) {
@@ -311,6 +382,7 @@ ScanOutcome SlamProcessor::AddScan(const LaserScan& scan) {
       pose_.covariance += CovarianceFromOdometry(delta);
     }
     pose_.time = scan.time;
+    Publish();
     return ScanOutcome::kDegenerate;
   }
 
@@ -320,6 +392,7 @@ ScanOutcome SlamProcessor::AddScan(const LaserScan& scan) {
     pose_.pose = Rigid2::Identity();
     pose_.covariance.setZero();
     InsertIntoMap(pose_.pose);
+    Publish();
     return ScanOutcome::kFirstScan;
   }
 
@@ -342,6 +415,7 @@ ScanOutcome SlamProcessor::AddScan(const LaserScan& scan) {
     ++counters_.rejected_matches;
     pose_.pose = predicted;
     pose_.covariance += CovarianceFromOdometry(delta);
+    Publish();
     return ScanOutcome::kRejected;
   }
   pose_.pose = match.pose;
@@ -358,6 +432,7 @@ ScanOutcome SlamProcessor::AddScan(const LaserScan& scan) {
       std::abs(moved.angle()) >= options_.map_update_angle) {
     InsertIntoMap(pose_.pose);
   }
+  Publish();
   return ScanOutcome::kMatched;
 }
 

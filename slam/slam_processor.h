@@ -12,10 +12,28 @@
 #include "slam/multi_resolution_map.h"
 #include "slam/pose_graph.h"
 #include "slam/scan_matcher.h"
+#include "slam/scan_to_scan_matcher.h"
 #include "slam/sensor_data.h"
 
 namespace mrslam {
 namespace slam {
+
+// Constraints between a new node and older nodes near it, by point-to-line matching of the
+// two raw scans (ScanToScanMatcher), from the graph's current estimate of their relative
+// pose. The front end matches each scan against a map that already holds every earlier
+// insertion's error; these constraints tie the new node to each older scan directly, so
+// that the errors average out instead of adding up (Karto's "nearby chains").
+struct LocalConstraintOptions {
+  bool enabled = true;
+  double search_radius = 3.0;  // m, between the nodes' optimised poses
+  int min_node_gap = 2;        // the previous node is tied by the sequential constraint
+  int max_per_node = 6;        // spread evenly over the candidates' ages, oldest first
+  // The information is the matcher's (whose covariance is already scaled up when its
+  // residuals exceed the range noise), times this; under the graph's Cauchy loss. Over seeds
+  // 1-4, 2 gave an office ATE of 0.067 m against 0.084 m with 0.5 and 0.089 m with 4.
+  double information_scale = 2.0;
+  ScanToScanMatcherOptions matcher;
+};
 
 struct SlamOptions {
   MultiResolutionMapOptions map;
@@ -85,6 +103,7 @@ struct SlamOptions {
   // rebuild_min_angle, the map is rebuilt from every node at its optimised pose and the
   // current pose follows the newest node's correction. Node 0 stays the map origin.
   LoopClosureOptions loop_closure;
+  LocalConstraintOptions local_constraints;
   PoseGraphOptions pose_graph;
   // Standard deviations of a sequential constraint over the front end's motion between two
   // nodes: translation constant + fraction * distance, rotation constant + fraction * angle
@@ -98,6 +117,13 @@ struct SlamOptions {
   double node_rotation_per_metre = 0.003;  // rad per m
   double rebuild_min_translation = 0.01;   // m
   double rebuild_min_angle = 0.002;        // rad
+  // Between two rebuilds at least this many nodes are inserted, unless a node moved by more
+  // than rebuild_urgent_translation / rebuild_urgent_angle. Until then the front end keeps
+  // matching in the map it has, and the published pose carries the newest node's
+  // correction.
+  int rebuild_min_node_interval = 10;
+  double rebuild_urgent_translation = 0.05;  // m
+  double rebuild_urgent_angle = 0.01;        // rad
 };
 
 struct PoseEstimate {
@@ -118,6 +144,8 @@ struct SlamCounters {
   int64_t loop_searches = 0;     // loop-closure searches (a candidate was near)
   int64_t loop_closures = 0;     // accepted loop closures (constraints added)
   int64_t map_rebuilds = 0;      // maps rebuilt after an optimisation moved nodes
+  int64_t local_matches = 0;     // scan-to-scan matches tried against nearby older nodes
+  int64_t local_constraints = 0; // accepted ones (constraints added)
 };
 
 enum class ScanOutcome {
@@ -136,7 +164,8 @@ class SlamProcessor {
   void AddOdometry(const OdometryReading& reading);
   ScanOutcome AddScan(const LaserScan& scan);
 
-  const PoseEstimate& pose() const { return pose_; }
+  // In the map frame, with the pose graph's latest correction.
+  const PoseEstimate& pose() const { return published_; }
   const SlamCounters& counters() const { return counters_; }
   const MultiResolutionMap& map() const { return map_; }
   OccupancyGrid Map() const { return map_.ToOccupancyGrid(); }
@@ -162,6 +191,10 @@ class SlamProcessor {
   void AddNode(const Rigid2& pose);
   // Returns true when a closure was added.
   bool TryLoopClosure(int node);
+  // Returns true when at least one local constraint was added.
+  bool AddLocalConstraints(int node);
+  // published_ = pose_ carried by the newest node's correction.
+  void Publish();
   // Optimises the graph; when nodes moved, rebuilds the map and moves the current pose.
   void OptimizeAndRebuild();
 
@@ -186,11 +219,15 @@ class SlamProcessor {
   LoopCloser loop_closer_;
   PoseGraph graph_;
   std::vector<NodeScan> node_scans_;
+  ScanToScanMatcher scan_to_scan_;
+  std::vector<PreparedScan> prepared_scans_;  // per node, for local constraints
+  int last_rebuild_node_ = 0;
   std::vector<Rigid2> map_node_poses_;  // where each node's scan is in map_
   ScaleEstimate translation_scale_, rotation_scale_;
   std::deque<OdometryReading> odometry_;
 
-  PoseEstimate pose_;
+  PoseEstimate pose_;  // the front end's, in the frame of map_
+  PoseEstimate published_;
   bool started_ = false;
   bool have_last_odometry_ = false;
   Rigid2 last_odometry_;     // odometry at the last processed scan

@@ -42,6 +42,7 @@ struct Result {
   double search_ms_total = 0, rebuild_ms_total = 0, rebuild_ms_max = 0;
   int64_t scans = 0, map_updates = 0, degenerate = 0, rejected = 0;
   int64_t loop_searches = 0, loop_closures = 0, map_rebuilds = 0;
+  int64_t local_matches = 0, local_constraints = 0;
   int collisions = 0;
 };
 
@@ -176,16 +177,23 @@ Result RunCase(const Case& c, const SlamOptions& slam_options, double min_second
   if (verbose) {
     // Each loop closure against the truth: how far its measured relative pose is off.
     for (const PoseConstraint& c : slam.pose_graph().constraints()) {
-      if (!c.robust || c.to >= static_cast<int>(node_truth.size())) continue;
+      if (c.to >= static_cast<int>(node_truth.size())) continue;
       const Rigid2 true_relative = node_truth[c.from].inverse() * node_truth[c.to];
       const Rigid2 error = true_relative.inverse() * c.relative;
-      std::fprintf(stderr, "loop %d -> %d: error %.3f m %.4f rad, weight %.2f\n", c.from, c.to,
-                   error.translation().norm(), error.angle(), slam.pose_graph().RobustWeight(c));
+      const Eigen::Vector3d stddev = c.information.inverse().diagonal().cwiseSqrt();
+      std::fprintf(stderr,
+                   "%s %d -> %d: error %.4f %.4f m %.5f rad, stddev %.4f %.4f m %.5f rad, "
+                   "weight %.2f\n",
+                   c.robust ? "loop" : "sequential", c.from, c.to, error.x(), error.y(),
+                   error.angle(), stddev.x(), stddev.y(), stddev.z(),
+                   slam.pose_graph().RobustWeight(c));
     }
   }
   r.loop_searches = slam.counters().loop_searches;
   r.loop_closures = slam.counters().loop_closures;
   r.map_rebuilds = slam.counters().map_rebuilds;
+  r.local_matches = slam.counters().local_matches;
+  r.local_constraints = slam.counters().local_constraints;
   r.search_ms_total = search_ms;
   r.rebuild_ms_total = rebuild_ms;
   r.rebuild_ms_max = rebuild_ms_max;
@@ -335,6 +343,16 @@ int Main(int argc, char** argv) {
   app.add_option("--loop-info-scale", options.loop_closure.information_scale, "");
   app.add_option("--loop-max-stddev", options.loop_closure.max_translation_stddev, "m");
   app.add_option("--loop-half-width", options.loop_closure.submap_half_width, "nodes");
+  app.add_option("--local", options.local_constraints.enabled, "local constraints 0/1");
+  app.add_option("--local-radius", options.local_constraints.search_radius, "m");
+  app.add_option("--local-max", options.local_constraints.max_per_node, "per node");
+  app.add_option("--local-gap", options.local_constraints.min_node_gap, "nodes");
+  app.add_option("--local-info-scale", options.local_constraints.information_scale, "");
+  app.add_option("--local-huber", options.local_constraints.matcher.huber_scale, "");
+  app.add_option("--local-normal-radius", options.local_constraints.matcher.normal_radius, "m");
+  app.add_option("--local-thickness", options.local_constraints.matcher.line_thickness_noise, "");
+  app.add_option("--rebuild-interval", options.rebuild_min_node_interval, "nodes");
+  app.add_option("--robust-scale", options.pose_graph.robust_scale, "Cauchy");
   app.add_option("--rebuild-min-translation", options.rebuild_min_translation, "m");
   app.add_option("--rebuild-min-angle", options.rebuild_min_angle, "rad");
   app.add_option("--node-t-stddev", options.node_translation_stddev, "m");
@@ -394,6 +412,8 @@ int Main(int argc, char** argv) {
                            {"loop_searches", r.loop_searches},
                            {"loop_closures", r.loop_closures},
                            {"map_rebuilds", r.map_rebuilds},
+                           {"local_matches", r.local_matches},
+                           {"local_constraints", r.local_constraints},
                            {"loop_search_ms_total", r.search_ms_total},
                            {"rebuild_ms_total", r.rebuild_ms_total},
                            {"rebuild_ms_max", r.rebuild_ms_max},
@@ -404,7 +424,7 @@ int Main(int argc, char** argv) {
               "recon %.2f cm (%.1f%% within 2 cells) | scan median %.3f ms p99 %.3f ms | "
               "%ld scans, %ld updates, %ld degenerate, %ld rejected, %d collisions | final ATE "
               "%.3f m | loop: %ld searches (%.0f ms), %ld closures, %ld rebuilds (%.0f ms, max "
-              "%.1f ms)\n",
+              "%.1f ms) | local: %ld / %ld\n",
               r.scenario.c_str(), static_cast<unsigned long>(r.seed), r.duration_s,
               r.route_length_m, r.ate_rmse, r.ate_max, r.rpe_1m, r.reconstruction_cm,
               100.0 * r.occupied_within_2_cells, r.scan_ms_median, r.scan_ms_p99,
@@ -412,7 +432,8 @@ int Main(int argc, char** argv) {
               static_cast<long>(r.degenerate), static_cast<long>(r.rejected), r.collisions,
               r.final_ate_rmse, static_cast<long>(r.loop_searches), r.search_ms_total,
               static_cast<long>(r.loop_closures), static_cast<long>(r.map_rebuilds),
-              r.rebuild_ms_total, r.rebuild_ms_max);
+              r.rebuild_ms_total, r.rebuild_ms_max, static_cast<long>(r.local_constraints),
+              static_cast<long>(r.local_matches));
           std::fflush(stdout);
         }
       }
