@@ -16,14 +16,12 @@ PreparedScan ScanToScanMatcher::Prepare(const std::vector<Eigen::Vector2d>& poin
   scan.normals.assign(n, Eigen::Vector2d::Zero());
   scan.range_stddev.resize(n);
   scan.surface = points;
-  scan.surface_stddev.resize(n);
   const double radius2 = o.normal_radius * o.normal_radius;
   const double step2 = o.normal_max_step * o.normal_max_step;
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d& p = points[i];
     const double sigma = o.range_noise_constant + o.range_noise_fraction * p.norm();
     scan.range_stddev[i] = static_cast<float>(sigma);
-    scan.surface_stddev[i] = static_cast<float>(sigma);
     Eigen::Vector2d sum = p;
     Eigen::Matrix2d outer = p * p.transpose();
     int count = 1;
@@ -60,7 +58,6 @@ PreparedScan ScanToScanMatcher::Prepare(const std::vector<Eigen::Vector2d>& poin
     if (normal.dot(p) > 0.0) normal = -normal;  // towards the sensor
     scan.normals[i] = normal;
     scan.surface[i] = p - normal * normal.dot(p - mean);
-    scan.surface_stddev[i] = static_cast<float>(sigma / std::sqrt(static_cast<double>(count)));
     ++scan.line_points;
   }
 
@@ -133,8 +130,7 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::Match(const PreparedScan& refe
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d& nq = query.normals[i];
       if (nq.x() == 0.0 && nq.y() == 0.0) continue;
-      const Eigen::Vector2d& q = o.smooth_query ? query.surface[i] : query.points[i];
-      const float sigma_q = o.smooth_query ? query.surface_stddev[i] : query.range_stddev[i];
+      const Eigen::Vector2d& q = o.fit_returns_to_lines ? query.surface[i] : query.points[i];
       const double rqx = c * q.x() - s * q.y();
       const double rqy = s * q.x() + c * q.y();
       const double px = x + rqx, py = y + rqy;
@@ -163,13 +159,13 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::Match(const PreparedScan& refe
         }
       }
       if (best < 0) continue;
-      const Eigen::Vector2d& r = o.smooth_reference ? reference.surface[best] : reference.points[best];
-      const float sigma_r =
-          o.smooth_reference ? reference.surface_stddev[best] : reference.range_stddev[best];
+      const Eigen::Vector2d& r =
+          o.fit_returns_to_lines ? reference.surface[best] : reference.points[best];
       const Eigen::Vector2d& nr = reference.normals[best];
       const double e = nr.x() * (px - r.x()) + nr.y() * (py - r.y());
-      const double sigma2 = static_cast<double>(sigma_q) * sigma_q +
-                            static_cast<double>(sigma_r) * sigma_r;
+      const double sigma2 = static_cast<double>(query.range_stddev[i]) * query.range_stddev[i] +
+                            static_cast<double>(reference.range_stddev[best]) *
+                                reference.range_stddev[best];
       const double z = std::abs(e) / std::sqrt(sigma2);
       const double robust = z <= o.huber_scale ? 1.0 : o.huber_scale / z;
       const double w = robust / sigma2;

@@ -34,11 +34,12 @@ struct ScanToScanMatcherOptions {
   int max_iterations = 25;
   double min_translation_step = 1e-5;  // m
   double min_angle_step = 1e-6;        // rad
-  // Returns are moved onto their fitted line (along its normal) before matching, and their
-  // noise taken as range noise / sqrt(points in the fit): the fit averages the noise of its
-  // neighbours, for the reference line's position and for the query's own return.
-  bool smooth_reference = true;
-  bool smooth_query = true;
+  // Returns are moved onto their fitted line (along its normal) before matching, for the
+  // reference line's position and for the query's own return: the fit averages the noise of
+  // its neighbours. Their weights still use the raw range noise (neighbouring fits share
+  // returns, so their errors are correlated). On the office it cut the ATE from 0.067 to
+  // about 0.04 m (seeds 1-8).
+  bool fit_returns_to_lines = true;
   // Range noise of the laser (standard deviation = constant + fraction * range), which
   // weighs each point-to-line residual by both returns' noise.
   double range_noise_constant = 0.01;  // m
@@ -61,7 +62,6 @@ struct PreparedScan {
   std::vector<Eigen::Vector2d> normals;  // unit, pointing towards the sensor, or zero
   std::vector<Eigen::Vector2d> surface;  // the return moved onto its line (or itself)
   std::vector<float> range_stddev;       // each return's range noise
-  std::vector<float> surface_stddev;     // range noise / sqrt(points in the line fit)
   double bucket_size = 0.3;
   int bucket_min_x = 0, bucket_min_y = 0, bucket_width = 0, bucket_height = 0;
   std::vector<int> bucket_start;  // CSR over buckets: indices into bucket_points

@@ -28,10 +28,11 @@ struct LocalConstraintOptions {
   double search_radius = 3.0;  // m, between the nodes' optimised poses
   int min_node_gap = 2;        // the previous node is tied by the sequential constraint
   int max_per_node = 6;        // spread evenly over the candidates' ages, oldest first
-  // The information is the matcher's (whose covariance is already scaled up when its
-  // residuals exceed the range noise), times this; under the graph's Cauchy loss. Over seeds
-  // 1-4, 2 gave an office ATE of 0.067 m against 0.084 m with 0.5 and 0.089 m with 4.
-  double information_scale = 2.0;
+  // The information is the matcher's (from the raw range noise, and scaled down when its
+  // residuals exceed it), times this; under the graph's Cauchy loss. Above 1 because the
+  // line fits average the noise; over seeds 1-8, 8 gave office / MIT 31 ATEs of 0.051 /
+  // 0.045 m, and 2 with the fits' own (smaller) noise 0.040 / 0.060 m.
+  double information_scale = 8.0;
   ScanToScanMatcherOptions matcher;
 };
 

@@ -348,6 +348,13 @@ int Main(int argc, char** argv) {
   app.add_option("--local-max", options.local_constraints.max_per_node, "per node");
   app.add_option("--local-gap", options.local_constraints.min_node_gap, "nodes");
   app.add_option("--local-info-scale", options.local_constraints.information_scale, "");
+  app.add_option("--local-fit-lines", options.local_constraints.matcher.fit_returns_to_lines,
+                 "0/1");
+  app.add_option("--local-min-overlap", options.local_constraints.matcher.min_overlap, "");
+  app.add_option("--local-max-correction",
+                 options.local_constraints.matcher.max_correction_distance, "m");
+  app.add_option("--local-max-correction-angle",
+                 options.local_constraints.matcher.max_correction_angle, "rad");
   app.add_option("--local-huber", options.local_constraints.matcher.huber_scale, "");
   app.add_option("--local-normal-radius", options.local_constraints.matcher.normal_radius, "m");
   app.add_option("--local-thickness", options.local_constraints.matcher.line_thickness_noise, "");

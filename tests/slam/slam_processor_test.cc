@@ -1,5 +1,6 @@
 #include "slam/slam_processor.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
@@ -48,8 +49,9 @@ struct RunResult {
 
 // Feeds a trajectory with drifting odometry (Stage-like slip on every increment) and noisy
 // scans to a SlamProcessor.
+// node_truth, when given, collects the true pose of each pose-graph node.
 RunResult Run(const SegmentWorld& world, const std::vector<Rigid2>& truth, SlamProcessor* slam,
-              double slip = 0.05, uint64_t seed = 1) {
+              double slip = 0.05, uint64_t seed = 1, std::vector<Rigid2>* node_truth = nullptr) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> unit(0.0, 1.0);
   Rigid2 odometry = truth.front();
@@ -72,7 +74,9 @@ RunResult Run(const SegmentWorld& world, const std::vector<Rigid2>& truth, SlamP
     }
     slam->AddOdometry({time, odometry});
     if (i % kOdometryPerScan != 0) continue;
+    const int64_t nodes_before = slam->counters().nodes;
     slam->AddScan(world.Scan(truth[i], time, 0.01, &rng));
+    if (node_truth && slam->counters().nodes > nodes_before) node_truth->push_back(truth[i]);
     const Rigid2 estimate = truth.front() * slam->pose().pose;
     result.max_error =
         std::max(result.max_error, (estimate.translation() - truth[i].translation()).norm());
@@ -259,6 +263,46 @@ TEST_CASE("loop closure on a second lap: closures, a rebuilt map that matches th
   CHECK(without.counters().nodes == 0);
   CHECK(without.counters().loop_searches == 0);
   CHECK(without.pose_graph().num_nodes() == 0);
+}
+
+TEST_CASE("local constraints tie each node to older scans near it, close to the truth",
+          "[slam][processor][local_constraints]") {
+  const SegmentWorld world = testing::MakeTwoRooms();
+  SlamProcessor slam;
+  std::vector<Rigid2> node_truth;
+  const RunResult result = Run(world, TwoLaps(), &slam, 0.05, 2, &node_truth);
+  REQUIRE(static_cast<int>(node_truth.size()) == slam.pose_graph().num_nodes());
+  INFO(slam.counters().local_constraints << " local constraints of " << slam.counters().local_matches
+                                         << " matches, " << slam.counters().nodes << " nodes");
+  CHECK(slam.counters().local_constraints > 2 * slam.counters().nodes);
+  CHECK(slam.counters().local_constraints <=
+        slam.counters().nodes * slam.options().local_constraints.max_per_node);
+  // Each scan-to-scan constraint measures the true relative pose of its two nodes.
+  std::vector<double> angle_errors, translation_errors;
+  const int consecutive_gap = 1;
+  for (const PoseConstraint& c : slam.pose_graph().constraints()) {
+    if (!c.robust || c.to - c.from <= consecutive_gap) continue;
+    const Rigid2 error = (node_truth[c.from].inverse() * node_truth[c.to]).inverse() * c.relative;
+    angle_errors.push_back(std::abs(error.angle()));
+    translation_errors.push_back(error.translation().norm());
+  }
+  REQUIRE(angle_errors.size() > 100);
+  std::sort(angle_errors.begin(), angle_errors.end());
+  std::sort(translation_errors.begin(), translation_errors.end());
+  CHECK(angle_errors[angle_errors.size() / 2] < 0.003);
+  CHECK(translation_errors[translation_errors.size() / 2] < 0.01);
+  CHECK(angle_errors[angle_errors.size() * 9 / 10] < 0.01);
+  // The published pose carries the graph's corrections and stays on the truth.
+  CHECK(result.max_error < 0.06);
+  CHECK(result.max_angle_error < 2.0 * M_PI / 180.0);
+  CHECK(result.wall_fraction > 0.95);
+
+  SlamOptions off;
+  off.local_constraints.enabled = false;
+  SlamProcessor without(off);
+  Run(world, TwoLaps(), &without, 0.05, 2);
+  CHECK(without.counters().local_matches == 0);
+  CHECK(without.counters().local_constraints == 0);
 }
 
 TEST_CASE("loop closure is deterministic: the same input gives the same poses and map",
