@@ -51,9 +51,9 @@ PreparedScan ScanToScanMatcher::Prepare(const std::vector<Eigen::Vector2d>& poin
       continue;
     }
     // The eigenvector of the smallest eigenvalue.
-    Eigen::Vector2d normal = std::abs(b) > 1e-15 ? Eigen::Vector2d(b, smallest - a)
-                                                 : (a < c ? Eigen::Vector2d(1, 0)
-                                                          : Eigen::Vector2d(0, 1));
+    Eigen::Vector2d normal = std::abs(b) > 1e-15
+                                 ? Eigen::Vector2d(b, smallest - a)
+                                 : (a < c ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1));
     normal.normalize();
     if (normal.dot(p) > 0.0) normal = -normal;  // towards the sensor
     scan.normals[i] = normal;
@@ -117,9 +117,9 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::Match(const PreparedScan& refe
   bool converged = false;
   for (; iteration < o.max_iterations; ++iteration) {
     const double f = std::min(1.0, static_cast<double>(iteration) / shrink_iterations);
-    const double max_distance = o.initial_correspondence_distance +
-                                f * (o.final_correspondence_distance -
-                                     o.initial_correspondence_distance);
+    const double max_distance =
+        o.initial_correspondence_distance +
+        f * (o.final_correspondence_distance - o.initial_correspondence_distance);
     const double max_distance2 = max_distance * max_distance;
     const double c = std::cos(theta), s = std::sin(theta);
     double h00 = 0, h01 = 0, h02 = 0, h11 = 0, h12 = 0, h22 = 0, g0 = 0, g1 = 0, g2 = 0;
@@ -140,7 +140,8 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::Match(const PreparedScan& refe
       const int by = static_cast<int>(std::floor(py * inv_bucket)) - reference.bucket_min_y;
       int best = -1;
       double best_d2 = max_distance2;
-      for (int yy = std::max(0, by - 1); yy <= std::min(reference.bucket_height - 1, by + 1); ++yy) {
+      for (int yy = std::max(0, by - 1); yy <= std::min(reference.bucket_height - 1, by + 1);
+           ++yy) {
         for (int xx = std::max(0, bx - 1); xx <= std::min(reference.bucket_width - 1, bx + 1);
              ++xx) {
           const int bucket = yy * reference.bucket_width + xx;
@@ -163,9 +164,9 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::Match(const PreparedScan& refe
           o.fit_returns_to_lines ? reference.surface[best] : reference.points[best];
       const Eigen::Vector2d& nr = reference.normals[best];
       const double e = nr.x() * (px - r.x()) + nr.y() * (py - r.y());
-      const double sigma2 = static_cast<double>(query.range_stddev[i]) * query.range_stddev[i] +
-                            static_cast<double>(reference.range_stddev[best]) *
-                                reference.range_stddev[best];
+      const double sigma2 =
+          static_cast<double>(query.range_stddev[i]) * query.range_stddev[i] +
+          static_cast<double>(reference.range_stddev[best]) * reference.range_stddev[best];
       const double z = std::abs(e) / std::sqrt(sigma2);
       const double robust = z <= o.huber_scale ? 1.0 : o.huber_scale / z;
       const double w = robust / sigma2;

@@ -18,7 +18,7 @@ struct ScanToScanMatcherOptions {
   // used only when the fit is line-like: at least min_normal_points, a spread along the line
   // of at least min_line_length, and across it at most line_thickness_constant plus
   // line_thickness_noise times the return's range noise.
-  double normal_radius = 0.15;  // m
+  double normal_radius = 0.15;   // m
   double normal_max_step = 0.1;  // m
   int normal_max_beams = 40;
   int min_normal_points = 5;
@@ -73,8 +73,8 @@ struct ScanToScanMatch {
   Rigid2 relative;  // the query scan's pose in the reference scan's frame
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  // over (x, y, theta), reference frame
   int correspondences = 0;
-  double overlap = 0.0;        // correspondences / the query's line-like returns
-  double rms_residual = 0.0;   // m, point to line
+  double overlap = 0.0;       // correspondences / the query's line-like returns
+  double rms_residual = 0.0;  // m, point to line
   int iterations = 0;
 };
 

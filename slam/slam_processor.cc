@@ -202,7 +202,8 @@ void SlamProcessor::InsertBeams(const std::vector<Eigen::Vector2d>& hits,
 
 void SlamProcessor::AddNode(const Rigid2& pose) {
   node_scans_.push_back({hits_robot_, no_return_robot_});
-  if (options_.local_constraints.enabled) prepared_scans_.push_back(scan_to_scan_.Prepare(hits_robot_));
+  if (options_.local_constraints.enabled)
+    prepared_scans_.push_back(scan_to_scan_.Prepare(hits_robot_));
   const int node = graph_.num_nodes();
   ++counters_.nodes;
   if (node == 0) {
@@ -323,10 +324,10 @@ void SlamProcessor::OptimizeAndRebuild() {
     const Rigid2 change = map_node_poses_[i].inverse() * graph_.pose(static_cast<int>(i));
     const double distance = change.translation().norm();
     const double angle = std::abs(change.angle());
-    moved = moved || distance > options_.rebuild_min_translation ||
-            angle > options_.rebuild_min_angle;
-    urgent = distance > options_.rebuild_urgent_translation ||
-             angle > options_.rebuild_urgent_angle;
+    moved =
+        moved || distance > options_.rebuild_min_translation || angle > options_.rebuild_min_angle;
+    urgent =
+        distance > options_.rebuild_urgent_translation || angle > options_.rebuild_urgent_angle;
   }
   const int newest = graph_.num_nodes() - 1;
   if (!moved || (!urgent && newest - last_rebuild_node_ < options_.rebuild_min_node_interval)) {

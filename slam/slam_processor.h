@@ -134,19 +134,19 @@ struct PoseEstimate {
 };
 
 struct SlamCounters {
-  int64_t scans = 0;             // every AddScan call
-  int64_t matched = 0;           // scans matched against the map
-  int64_t map_updates = 0;       // scans inserted into the map
-  int64_t degenerate = 0;        // skipped: empty, no valid returns, malformed
-  int64_t rejected_matches = 0;  // matches that jumped too far from odometry
-  int64_t without_odometry = 0;  // scans that had no odometry to predict from
-  int64_t foreground_beams = 0;  // returns dropped as small foreground clusters (robots)
-  int64_t nodes = 0;             // pose-graph nodes (map insertions, with loop closure on)
-  int64_t loop_searches = 0;     // loop-closure searches (a candidate was near)
-  int64_t loop_closures = 0;     // accepted loop closures (constraints added)
-  int64_t map_rebuilds = 0;      // maps rebuilt after an optimisation moved nodes
-  int64_t local_matches = 0;     // scan-to-scan matches tried against nearby older nodes
-  int64_t local_constraints = 0; // accepted ones (constraints added)
+  int64_t scans = 0;              // every AddScan call
+  int64_t matched = 0;            // scans matched against the map
+  int64_t map_updates = 0;        // scans inserted into the map
+  int64_t degenerate = 0;         // skipped: empty, no valid returns, malformed
+  int64_t rejected_matches = 0;   // matches that jumped too far from odometry
+  int64_t without_odometry = 0;   // scans that had no odometry to predict from
+  int64_t foreground_beams = 0;   // returns dropped as small foreground clusters (robots)
+  int64_t nodes = 0;              // pose-graph nodes (map insertions, with loop closure on)
+  int64_t loop_searches = 0;      // loop-closure searches (a candidate was near)
+  int64_t loop_closures = 0;      // accepted loop closures (constraints added)
+  int64_t map_rebuilds = 0;       // maps rebuilt after an optimisation moved nodes
+  int64_t local_matches = 0;      // scan-to-scan matches tried against nearby older nodes
+  int64_t local_constraints = 0;  // accepted ones (constraints added)
 };
 
 enum class ScanOutcome {

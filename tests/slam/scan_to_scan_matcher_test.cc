@@ -25,8 +25,8 @@ TEST_CASE("scan-to-scan matching recovers the relative pose of two noisy scans",
   const PreparedScan query = matcher.Prepare(Returns(world.Scan(query_pose, 0.1, 0.01, &rng)));
   REQUIRE(reference.line_points > 300);
   const Rigid2 truth = reference_pose.inverse() * query_pose;
-  for (const Rigid2& error : {Rigid2(0.15, -0.1, 0.05), Rigid2(-0.1, 0.15, -0.05),
-                              Rigid2(0.0, 0.0, 0.07), Rigid2()}) {
+  for (const Rigid2& error :
+       {Rigid2(0.15, -0.1, 0.05), Rigid2(-0.1, 0.15, -0.05), Rigid2(0.0, 0.0, 0.07), Rigid2()}) {
     INFO("initial error " << error.x() << ", " << error.y() << ", " << error.angle());
     const std::optional<ScanToScanMatch> match = matcher.Match(reference, query, truth * error);
     REQUIRE(match.has_value());
@@ -99,8 +99,7 @@ TEST_CASE("scan preparation fits normals on walls, not across corners", "[slam][
     for (size_t i = 0; i < scan.points.size(); ++i) {
       const Eigen::Vector2d p = pose * scan.points[i];
       // On a wall one of these is zero, the other the distance to the nearest corner.
-      const double to_corner =
-          std::max(std::min(p.x(), 4.0 - p.x()), std::min(p.y(), 4.0 - p.y()));
+      const double to_corner = std::max(std::min(p.x(), 4.0 - p.x()), std::min(p.y(), 4.0 - p.y()));
       if (to_corner < 0.25) continue;
       ++away_from_corners;
       const Eigen::Vector2d& n = scan.normals[i];
@@ -108,8 +107,8 @@ TEST_CASE("scan preparation fits normals on walls, not across corners", "[slam][
       ++with_normal;
       // Every wall is axis-aligned, and the normal points back towards the sensor.
       const Eigen::Vector2d world_normal = pose.rotation() * n;
-      sum_error += std::acos(std::min(1.0, std::max(std::abs(world_normal.x()),
-                                                    std::abs(world_normal.y()))));
+      sum_error += std::acos(
+          std::min(1.0, std::max(std::abs(world_normal.x()), std::abs(world_normal.y()))));
       CHECK(n.dot(scan.points[i]) < 0.0);
     }
     CHECK(with_normal > 0.9 * away_from_corners);

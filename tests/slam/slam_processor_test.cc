@@ -272,8 +272,9 @@ TEST_CASE("local constraints tie each node to older scans near it, close to the 
   std::vector<Rigid2> node_truth;
   const RunResult result = Run(world, TwoLaps(), &slam, 0.05, 2, &node_truth);
   REQUIRE(static_cast<int>(node_truth.size()) == slam.pose_graph().num_nodes());
-  INFO(slam.counters().local_constraints << " local constraints of " << slam.counters().local_matches
-                                         << " matches, " << slam.counters().nodes << " nodes");
+  INFO(slam.counters().local_constraints << " local constraints of "
+                                         << slam.counters().local_matches << " matches, "
+                                         << slam.counters().nodes << " nodes");
   CHECK(slam.counters().local_constraints > 2 * slam.counters().nodes);
   CHECK(slam.counters().local_constraints <=
         slam.counters().nodes * slam.options().local_constraints.max_per_node);
