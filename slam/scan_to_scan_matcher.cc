@@ -15,7 +15,7 @@ PreparedScan ScanToScanMatcher::Prepare(const std::vector<Eigen::Vector2d>& poin
   const int n = static_cast<int>(points.size());
   scan.normals.assign(n, Eigen::Vector2d::Zero());
   scan.range_stddev.resize(n);
-  scan.surface = points;
+  scan.fitted = points;
   const double radius2 = o.normal_radius * o.normal_radius;
   const double step2 = o.normal_max_step * o.normal_max_step;
   for (int i = 0; i < n; ++i) {
@@ -57,37 +57,33 @@ PreparedScan ScanToScanMatcher::Prepare(const std::vector<Eigen::Vector2d>& poin
     normal.normalize();
     if (normal.dot(p) > 0.0) normal = -normal;  // towards the sensor
     scan.normals[i] = normal;
-    scan.surface[i] = p - normal * normal.dot(p - mean);
+    if (o.fit_returns_to_lines) scan.fitted[i] = p - normal * normal.dot(p - mean);
     ++scan.line_points;
   }
 
   // Bucket grid (CSR) over the returns with a normal, for the nearest-neighbour search.
+  if (scan.line_points == 0) return scan;
   scan.bucket_size = o.initial_correspondence_distance;
   const double inv = 1.0 / scan.bucket_size;
-  int min_x = std::numeric_limits<int>::max(), min_y = min_x;
-  int max_x = std::numeric_limits<int>::min(), max_y = max_x;
+  std::vector<Eigen::Vector2i> cell(n);
+  Eigen::Vector2i low = Eigen::Vector2i::Constant(std::numeric_limits<int>::max());
+  Eigen::Vector2i high = Eigen::Vector2i::Constant(std::numeric_limits<int>::min());
   for (int i = 0; i < n; ++i) {
     if (scan.normals[i].isZero()) continue;
-    const int bx = static_cast<int>(std::floor(points[i].x() * inv));
-    const int by = static_cast<int>(std::floor(points[i].y() * inv));
-    min_x = std::min(min_x, bx);
-    min_y = std::min(min_y, by);
-    max_x = std::max(max_x, bx);
-    max_y = std::max(max_y, by);
+    cell[i] = (scan.points[i] * inv).array().floor().cast<int>();
+    low = low.cwiseMin(cell[i]);
+    high = high.cwiseMax(cell[i]);
   }
-  if (scan.line_points == 0) return scan;
-  scan.bucket_min_x = min_x;
-  scan.bucket_min_y = min_y;
-  scan.bucket_width = max_x - min_x + 1;
-  scan.bucket_height = max_y - min_y + 1;
+  scan.bucket_min_x = low.x();
+  scan.bucket_min_y = low.y();
+  scan.bucket_width = high.x() - low.x() + 1;
+  scan.bucket_height = high.y() - low.y() + 1;
   const int buckets = scan.bucket_width * scan.bucket_height;
   scan.bucket_start.assign(buckets + 1, 0);
   std::vector<int> bucket_of(n, -1);
   for (int i = 0; i < n; ++i) {
     if (scan.normals[i].isZero()) continue;
-    const int bx = static_cast<int>(std::floor(points[i].x() * inv)) - min_x;
-    const int by = static_cast<int>(std::floor(points[i].y() * inv)) - min_y;
-    bucket_of[i] = by * scan.bucket_width + bx;
+    bucket_of[i] = (cell[i].y() - low.y()) * scan.bucket_width + (cell[i].x() - low.x());
     ++scan.bucket_start[bucket_of[i] + 1];
   }
   for (int k = 0; k < buckets; ++k) scan.bucket_start[k + 1] += scan.bucket_start[k];
@@ -114,7 +110,6 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::Match(const PreparedScan& refe
   int correspondences = 0;
   double chi2 = 0.0, squared_distance = 0.0;
   int iteration = 0;
-  bool converged = false;
   for (; iteration < o.max_iterations; ++iteration) {
     const double f = std::min(1.0, static_cast<double>(iteration) / shrink_iterations);
     const double max_distance =
@@ -130,7 +125,7 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::Match(const PreparedScan& refe
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d& nq = query.normals[i];
       if (nq.x() == 0.0 && nq.y() == 0.0) continue;
-      const Eigen::Vector2d& q = o.fit_returns_to_lines ? query.surface[i] : query.points[i];
+      const Eigen::Vector2d& q = query.fitted[i];
       const double rqx = c * q.x() - s * q.y();
       const double rqy = s * q.x() + c * q.y();
       const double px = x + rqx, py = y + rqy;
@@ -160,8 +155,7 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::Match(const PreparedScan& refe
         }
       }
       if (best < 0) continue;
-      const Eigen::Vector2d& r =
-          o.fit_returns_to_lines ? reference.surface[best] : reference.points[best];
+      const Eigen::Vector2d& r = reference.fitted[best];
       const Eigen::Vector2d& nr = reference.normals[best];
       const double e = nr.x() * (px - r.x()) + nr.y() * (py - r.y());
       const double sigma2 =
@@ -195,12 +189,11 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::Match(const PreparedScan& refe
     theta = NormalizeAngle(theta + step.z());
     if (f >= 1.0 && std::hypot(step.x(), step.y()) < o.min_translation_step &&
         std::abs(step.z()) < o.min_angle_step) {
-      converged = true;
       ++iteration;
       break;
     }
   }
-  (void)converged;  // the last step of a slow convergence is small enough to use as well
+  // Without convergence within max_iterations the last, small step is used as well.
   ScanToScanMatch match;
   match.relative = Rigid2(x, y, theta);
   match.correspondences = correspondences;

@@ -56,11 +56,15 @@ struct ScanToScanMatcherOptions {
 };
 
 // One scan prepared for point-to-line matching: its returns (robot frame, in beam order),
-// their normals (zero where no line fits) and a bucket grid over the returns.
+// their normals (zero where no line fits) and a bucket grid over the returns with a normal.
 struct PreparedScan {
+  // The returns, as measured: correspondences are searched among these. Searching among the
+  // fitted ones instead cost MIT 31 1.1 cm of ATE over seeds 1-8.
   std::vector<Eigen::Vector2d> points;
+  // What the residuals use: each return moved onto its fitted line when
+  // fit_returns_to_lines, the return itself otherwise.
+  std::vector<Eigen::Vector2d> fitted;
   std::vector<Eigen::Vector2d> normals;  // unit, pointing towards the sensor, or zero
-  std::vector<Eigen::Vector2d> surface;  // the return moved onto its line (or itself)
   std::vector<float> range_stddev;       // each return's range noise
   double bucket_size = 0.3;
   int bucket_min_x = 0, bucket_min_y = 0, bucket_width = 0, bucket_height = 0;

@@ -23,6 +23,14 @@ Eigen::Matrix3d CovarianceFromOdometry(const Rigid2& delta) {
   return Eigen::Vector3d(t * t, t * t, a * a).asDiagonal();
 }
 
+// R * covariance * R^T for a covariance over (x, y, theta), with R the rotation by `angle`
+// on (x, y): the same uncertainty expressed in a frame turned by -angle.
+Eigen::Matrix3d RotateCovariance(const Eigen::Matrix3d& covariance, double angle) {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  rotation.topLeftCorner<2, 2>() = Eigen::Rotation2Dd(angle).toRotationMatrix();
+  return rotation * covariance * rotation.transpose();
+}
+
 }  // namespace
 
 double SlamProcessor::ScaleEstimate::value() const {
@@ -234,12 +242,8 @@ void SlamProcessor::AddNode(const Rigid2& pose) {
 bool SlamProcessor::AddLocalConstraints(int node) {
   const LocalConstraintOptions& o = options_.local_constraints;
   const Rigid2& at = graph_.pose(node);
-  std::vector<int> candidates;
-  for (int i = 0; i + o.min_node_gap <= node; ++i) {
-    if ((graph_.pose(i).translation() - at.translation()).norm() <= o.search_radius) {
-      candidates.push_back(i);
-    }
-  }
+  const std::vector<int> candidates =
+      NodesNear(at.translation(), o.search_radius, node - o.min_node_gap);
   if (candidates.empty() || o.max_per_node <= 0) return false;
   // Spread over the candidates' ages: the oldest ties the node closest to the map origin.
   std::vector<int> chosen;
@@ -265,10 +269,9 @@ bool SlamProcessor::AddLocalConstraints(int node) {
     constraint.relative = match->relative;
     constraint.robust = true;
     // The match's covariance is in the older node's frame; the error is in the new node's.
-    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-    rotation.topLeftCorner<2, 2>() = match->relative.rotation().toRotationMatrix();
-    const Eigen::Matrix3d covariance = rotation.transpose() * match->covariance * rotation;
-    constraint.information = o.information_scale * covariance.inverse();
+    constraint.information =
+        o.information_scale *
+        RotateCovariance(match->covariance, -match->relative.angle()).inverse();
     if (!constraint.information.allFinite()) continue;
     graph_.AddConstraint(constraint);
     ++counters_.local_constraints;
@@ -284,7 +287,7 @@ bool SlamProcessor::TryLoopClosure(int node) {
   const Eigen::Vector2d at = graph_.pose(node).translation();
   int closest = -1;
   double closest_distance = o.search_radius;
-  for (int i = 0; i <= newest_candidate; ++i) {
+  for (const int i : NodesNear(at, o.search_radius, newest_candidate)) {
     const double distance = (graph_.pose(i).translation() - at).norm();
     if (distance < closest_distance) {
       closest = i;
@@ -307,10 +310,8 @@ bool SlamProcessor::TryLoopClosure(int node) {
   loop.relative = graph_.pose(closest).inverse() * match->pose;
   loop.robust = true;
   // The constraint's error is in the frame of the matched pose: rotate the covariance there.
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  rotation.topLeftCorner<2, 2>() = match->pose.rotation().toRotationMatrix();
-  const Eigen::Matrix3d covariance = rotation.transpose() * match->covariance * rotation;
-  loop.information = o.information_scale * covariance.inverse();
+  loop.information =
+      o.information_scale * RotateCovariance(match->covariance, -match->pose.angle()).inverse();
   graph_.AddConstraint(loop);
   ++counters_.loop_closures;
   return true;
@@ -340,23 +341,36 @@ void SlamProcessor::OptimizeAndRebuild() {
     InsertBeams(node_scans_[i].hits, node_scans_[i].no_returns, graph_.pose(i), &map_);
   }
   // The front end's frame moves with the newest node, which is where the robot is now.
-  const Rigid2 correction = graph_.poses().back() * map_node_poses_.back().inverse();
+  const Rigid2 correction = NewestNodeCorrection();
   pose_.pose = correction * pose_.pose;
   last_update_pose_ = correction * last_update_pose_;
   map_node_poses_ = graph_.poses();
 }
 
-void SlamProcessor::Publish() {
-  published_ = pose_;
-  if (map_node_poses_.empty()) return;
-  const Rigid2 correction = graph_.poses().back() * map_node_poses_.back().inverse();
-  published_.pose = correction * pose_.pose;
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  rotation.topLeftCorner<2, 2>() = correction.rotation().toRotationMatrix();
-  published_.covariance = rotation * pose_.covariance * rotation.transpose();
+Rigid2 SlamProcessor::NewestNodeCorrection() const {
+  if (map_node_poses_.empty()) return Rigid2::Identity();
+  return graph_.poses().back() * map_node_poses_.back().inverse();
+}
+
+std::vector<int> SlamProcessor::NodesNear(const Eigen::Vector2d& at, double radius,
+                                          int newest) const {
+  std::vector<int> near;
+  for (int i = 0; i <= newest; ++i) {
+    if ((graph_.pose(i).translation() - at).norm() <= radius) near.push_back(i);
+  }
+  return near;
 }
 
 ScanOutcome SlamProcessor::AddScan(const LaserScan& scan) {
+  const ScanOutcome outcome = ProcessScan(scan);
+  const Rigid2 correction = NewestNodeCorrection();
+  published_ = pose_;
+  published_.pose = correction * pose_.pose;
+  published_.covariance = RotateCovariance(pose_.covariance, correction.angle());
+  return outcome;
+}
+
+ScanOutcome SlamProcessor::ProcessScan(const LaserScan& scan) {
   ++counters_.scans;
   Rigid2 odometry;
   const bool have_odometry = OdometryAt(scan.time, &odometry);
@@ -383,7 +397,6 @@ ScanOutcome SlamProcessor::AddScan(const LaserScan& scan) {
       pose_.covariance += CovarianceFromOdometry(delta);
     }
     pose_.time = scan.time;
-    Publish();
     return ScanOutcome::kDegenerate;
   }
 
@@ -393,7 +406,6 @@ ScanOutcome SlamProcessor::AddScan(const LaserScan& scan) {
     pose_.pose = Rigid2::Identity();
     pose_.covariance.setZero();
     InsertIntoMap(pose_.pose);
-    Publish();
     return ScanOutcome::kFirstScan;
   }
 
@@ -416,7 +428,6 @@ ScanOutcome SlamProcessor::AddScan(const LaserScan& scan) {
     ++counters_.rejected_matches;
     pose_.pose = predicted;
     pose_.covariance += CovarianceFromOdometry(delta);
-    Publish();
     return ScanOutcome::kRejected;
   }
   pose_.pose = match.pose;
@@ -433,7 +444,6 @@ ScanOutcome SlamProcessor::AddScan(const LaserScan& scan) {
       std::abs(moved.angle()) >= options_.map_update_angle) {
     InsertIntoMap(pose_.pose);
   }
-  Publish();
   return ScanOutcome::kMatched;
 }
 

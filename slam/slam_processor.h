@@ -194,8 +194,13 @@ class SlamProcessor {
   bool TryLoopClosure(int node);
   // Returns true when at least one local constraint was added.
   bool AddLocalConstraints(int node);
-  // published_ = pose_ carried by the newest node's correction.
-  void Publish();
+  // Nodes 0..newest whose optimised poses lie within radius of `at`, in index order.
+  std::vector<int> NodesNear(const Eigen::Vector2d& at, double radius, int newest) const;
+  // The newest node's optimised pose against where the map has it (identity without nodes):
+  // it carries the front end's pose into the graph's frame.
+  Rigid2 NewestNodeCorrection() const;
+  // AddScan without publishing: updates pose_ (and the map and graph).
+  ScanOutcome ProcessScan(const LaserScan& scan);
   // Optimises the graph; when nodes moved, rebuilds the map and moves the current pose.
   void OptimizeAndRebuild();
 

@@ -175,7 +175,8 @@ Result RunCase(const Case& c, const SlamOptions& slam_options, double min_second
   r.scan_ms_median = Percentile(scan_ms, 0.5);
   r.scan_ms_p99 = Percentile(scan_ms, 0.99);
   if (verbose) {
-    // Each loop closure against the truth: how far its measured relative pose is off.
+    // Each constraint against the truth: how far its measured relative pose is off, and the
+    // standard deviations it claims.
     for (const PoseConstraint& c : slam.pose_graph().constraints()) {
       if (c.to >= static_cast<int>(node_truth.size())) continue;
       const Rigid2 true_relative = node_truth[c.from].inverse() * node_truth[c.to];
