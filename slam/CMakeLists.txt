@@ -5,6 +5,7 @@ add_library(mrslam_slam
   multi_resolution_map.cc
   pose_graph.cc
   scan_matcher.cc
+  scan_line_smoother.cc
   scan_to_scan_matcher.cc
   slam_processor.cc)
 target_include_directories(mrslam_slam PUBLIC ${CMAKE_SOURCE_DIR})

@@ -49,6 +49,7 @@ SlamProcessor::SlamProcessor(const SlamOptions& options)
       loop_closer_(options.loop_closure, options.matcher),
       graph_(options.pose_graph),
       scan_to_scan_(options.local_constraints.matcher),
+      line_smoother_(options.line_smoother),
       translation_scale_{options.calibration_prior_m * options.calibration_prior_m,
                          options.calibration_prior_m * options.calibration_prior_m,
                          options.calibration_max_scale},
@@ -125,9 +126,20 @@ bool SlamProcessor::ExtractBeams(const LaserScan& scan) {
   const float clear =
       static_cast<float>(std::min<double>(options_.no_return_clear_distance, scan.range_max));
   MarkForegroundClusters(scan);
+  ranges_ = scan.ranges;
+  if (options_.line_smoother.enabled) {
+    usable_.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      const float r = scan.ranges[i];
+      usable_[i] = !dropped_[i] && std::isfinite(r) && r >= scan.range_min && r < scan.range_max;
+    }
+    const ScanLineSmootherStats stats = line_smoother_.Smooth(scan.angle_min, scan.angle_increment,
+                                                              scan.range_max, usable_, &ranges_);
+    counters_.smoothed_beams += stats.smoothed_beams;
+  }
   for (size_t i = 0; i < n; ++i) {
     if (dropped_[i]) continue;
-    const float r = scan.ranges[i];
+    const float r = ranges_[i];
     if (!std::isfinite(r) || r < scan.range_min) continue;  // NaN, inf, too close: no use
     if (r >= scan.range_max) {
       no_return_robot_.emplace_back(clear * cos_table_[i], clear * sin_table_[i]);

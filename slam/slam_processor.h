@@ -11,6 +11,7 @@
 #include "slam/loop_closure.h"
 #include "slam/multi_resolution_map.h"
 #include "slam/pose_graph.h"
+#include "slam/scan_line_smoother.h"
 #include "slam/scan_matcher.h"
 #include "slam/scan_to_scan_matcher.h"
 #include "slam/sensor_data.h"
@@ -33,7 +34,17 @@ struct LocalConstraintOptions {
   // line fits average the noise; over seeds 1-8, 8 gave office / MIT 31 ATEs of 0.051 /
   // 0.045 m, and 2 with the fits' own (smaller) noise 0.040 / 0.060 m.
   double information_scale = 8.0;
-  ScanToScanMatcherOptions matcher;
+  ScanToScanMatcherOptions matcher = MatcherForSmoothedScans();
+
+  // The line smoother (SlamOptions::line_smoother) has already put wall returns on their
+  // lines; fitting the rest (corners, clutter) to local lines only bends them. Over seeds
+  // 1-8 with the smoother, the fit on gave office / MIT 31 ATEs of 0.027 / 0.044 m, off
+  // 0.033 / 0.035 m.
+  static ScanToScanMatcherOptions MatcherForSmoothedScans() {
+    ScanToScanMatcherOptions options;
+    options.fit_returns_to_lines = false;
+    return options;
+  }
 };
 
 struct SlamOptions {
@@ -64,6 +75,9 @@ struct SlamOptions {
   // neither matched nor inserted. 0 disables.
   double max_foreground_cluster_width = 0.36;  // m, a robot's diameter (2 x 0.177 m)
   double foreground_cluster_jump = 0.3;        // m
+  // Wall returns moved along their beams onto their wall's line, before anything else
+  // sees the scan (slam/README.md, "Line smoothing"). Off: the raw ranges.
+  ScanLineSmootherOptions line_smoother;
   // Scans with fewer valid returns are degenerate: skipped and counted.
   int min_valid_returns = 20;
   // A match that moves the pose further than this from the odometry prediction is
@@ -141,6 +155,7 @@ struct SlamCounters {
   int64_t rejected_matches = 0;   // matches that jumped too far from odometry
   int64_t without_odometry = 0;   // scans that had no odometry to predict from
   int64_t foreground_beams = 0;   // returns dropped as small foreground clusters (robots)
+  int64_t smoothed_beams = 0;     // returns moved onto their wall's line
   int64_t nodes = 0;              // pose-graph nodes (map insertions, with loop closure on)
   int64_t loop_searches = 0;      // loop-closure searches (a candidate was near)
   int64_t loop_closures = 0;      // accepted loop closures (constraints added)
@@ -226,6 +241,7 @@ class SlamProcessor {
   PoseGraph graph_;
   std::vector<NodeScan> node_scans_;
   ScanToScanMatcher scan_to_scan_;
+  ScanLineSmoother line_smoother_;
   std::vector<PreparedScan> prepared_scans_;  // per node, for local constraints
   int last_rebuild_node_ = 0;
   std::vector<Rigid2> map_node_poses_;  // where each node's scan is in map_
@@ -243,7 +259,9 @@ class SlamProcessor {
   std::vector<float> cos_table_, sin_table_;
   float table_angle_min_ = 0.0f, table_angle_increment_ = 0.0f;
   std::vector<Eigen::Vector2d> hits_robot_, no_return_robot_;
-  std::vector<char> dropped_;  // per beam: part of a small foreground cluster
+  std::vector<char> dropped_;    // per beam: part of a small foreground cluster
+  std::vector<float> ranges_;    // the scan's ranges after line smoothing
+  std::vector<uint8_t> usable_;  // per beam: a return the smoother may move
   std::vector<Eigen::Vector2d> hits_map_, miss_ends_map_, no_return_map_;
   SlamCounters counters_;
 };

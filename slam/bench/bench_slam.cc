@@ -344,6 +344,11 @@ int Main(int argc, char** argv) {
   app.add_option("--loop-info-scale", options.loop_closure.information_scale, "");
   app.add_option("--loop-max-stddev", options.loop_closure.max_translation_stddev, "m");
   app.add_option("--loop-half-width", options.loop_closure.submap_half_width, "nodes");
+  app.add_option("--line-smoother", options.line_smoother.enabled, "0/1");
+  app.add_option("--line-split-z", options.line_smoother.split_max_z, "");
+  app.add_option("--line-split-chi2", options.line_smoother.split_max_chi2, "");
+  app.add_option("--line-min-points", options.line_smoother.min_points, "");
+  app.add_option("--line-min-length", options.line_smoother.min_length, "m");
   app.add_option("--local", options.local_constraints.enabled, "local constraints 0/1");
   app.add_option("--local-radius", options.local_constraints.search_radius, "m");
   app.add_option("--local-max", options.local_constraints.max_per_node, "per node");

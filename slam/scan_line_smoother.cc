@@ -1,0 +1,233 @@
+#include "slam/scan_line_smoother.h"
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace mrslam {
+namespace slam {
+namespace {
+
+// The line n . p = c with n = (cos phi, sin phi), fitted to beams [first, last].
+struct LineFit {
+  bool ok = false;
+  double phi = 0.0;
+  double c = 0.0;
+  double max_z = 0.0;  // largest |normalised range residual|
+  int max_z_index = -1;
+  double chi2 = 0.0;  // mean squared normalised residual
+  int used = 0;       // beams not grazing the line
+  // The window of consecutive beams whose summed normalised residual, over sqrt(window
+  // length), is largest.
+  double max_window = 0.0;
+  int window_first = -1, window_last = -1;
+};
+
+struct Beam {
+  double angle, range, sigma, x, y;
+};
+
+LineFit FitLine(const std::vector<Beam>& beams, int first, int last,
+                const ScanLineSmootherOptions& o) {
+  LineFit fit;
+  // Start: principal axes of the points, weighted by their noise.
+  double sw = 0, sx = 0, sy = 0;
+  for (int i = first; i <= last; ++i) {
+    const double w = 1.0 / (beams[i].sigma * beams[i].sigma);
+    sw += w;
+    sx += w * beams[i].x;
+    sy += w * beams[i].y;
+  }
+  const double mx = sx / sw, my = sy / sw;
+  double a = 0, b = 0, cc = 0;
+  for (int i = first; i <= last; ++i) {
+    const double w = 1.0 / (beams[i].sigma * beams[i].sigma);
+    const double dx = beams[i].x - mx, dy = beams[i].y - my;
+    a += w * dx * dx;
+    b += w * dx * dy;
+    cc += w * dy * dy;
+  }
+  // The eigenvector of the smaller eigenvalue of [[a, b], [b, cc]] is the normal.
+  const double along = 0.5 * std::atan2(2.0 * b, a - cc);
+  double phi = along + M_PI / 2.0;
+  double c = std::cos(phi) * mx + std::sin(phi) * my;
+  if (c < 0.0) {
+    phi += M_PI;
+    c = -c;
+  }
+  if (!(c > 1e-3)) return fit;  // the line passes through the sensor
+
+  // Maximum likelihood under range noise: beam i meets the line at c / cos(phi - angle_i).
+  for (int iteration = 0; iteration < o.fit_iterations; ++iteration) {
+    Eigen::Matrix2d h = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d g = Eigen::Vector2d::Zero();
+    int used = 0;
+    for (int i = first; i <= last; ++i) {
+      const double cosine = std::cos(phi - beams[i].angle);
+      if (cosine < o.min_incidence_cos) continue;
+      const double predicted = c / cosine;
+      const Eigen::Vector2d jacobian(c * std::sin(phi - beams[i].angle) / (cosine * cosine),
+                                     1.0 / cosine);
+      const double w = 1.0 / (beams[i].sigma * beams[i].sigma);
+      h += w * jacobian * jacobian.transpose();
+      g += w * jacobian * (beams[i].range - predicted);
+      ++used;
+    }
+    if (used < 2 || std::abs(h.determinant()) < 1e-12) return fit;
+    const Eigen::Vector2d step = h.inverse() * g;
+    phi += step.x();
+    c += step.y();
+    if (!(c > 1e-3)) return fit;
+    if (std::abs(step.x()) < 1e-7 && std::abs(step.y()) < 1e-7) break;
+  }
+
+  double chi2 = 0.0;
+  // Signed normalised residuals, for the runs of one sign that a kink leaves (grazing
+  // beams count as 0).
+  std::vector<double> prefix(last - first + 2, 0.0);
+  for (int i = first; i <= last; ++i) {
+    const double cosine = std::cos(phi - beams[i].angle);
+    double signed_z = 0.0;
+    if (cosine >= o.min_incidence_cos) {
+      signed_z = (beams[i].range - c / cosine) / beams[i].sigma;
+      const double z = std::abs(signed_z);
+      chi2 += z * z;
+      ++fit.used;
+      if (z > fit.max_z) {
+        fit.max_z = z;
+        fit.max_z_index = i;
+      }
+    }
+    prefix[i - first + 1] = prefix[i - first] + signed_z;
+  }
+  if (fit.used < 2) return fit;
+  // A corner or bend at a few returns hides in the mean and stays under max_z per return,
+  // but the sum over a window of k returns is k standard deviations of one sign, against
+  // sqrt(k) for noise.
+  for (const int k : {3, 6, 12, 24}) {
+    if (k > last - first + 1) break;
+    const double norm = 1.0 / std::sqrt(static_cast<double>(k));
+    for (int start = 0; start + k <= last - first + 1; ++start) {
+      const double statistic = std::abs(prefix[start + k] - prefix[start]) * norm;
+      if (statistic > fit.max_window) {
+        fit.max_window = statistic;
+        fit.window_first = first + start;
+        fit.window_last = first + start + k - 1;
+      }
+    }
+  }
+  fit.ok = true;
+  fit.phi = phi;
+  fit.c = c;
+  fit.chi2 = chi2 / fit.used;
+  return fit;
+}
+
+// The beam in (first, last) furthest from the chord between the two ends, or -1.
+int FurthestFromChord(const std::vector<Beam>& beams, int first, int last) {
+  const double ax = beams[first].x, ay = beams[first].y;
+  const double dx = beams[last].x - ax, dy = beams[last].y - ay;
+  const double length = std::hypot(dx, dy);
+  if (length < 1e-9) return -1;
+  int best = -1;
+  double best_distance = -1.0;
+  for (int i = first + 1; i < last; ++i) {
+    const double distance = std::abs(dx * (beams[i].y - ay) - dy * (beams[i].x - ax)) / length;
+    if (distance > best_distance) {
+      best_distance = distance;
+      best = i;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+ScanLineSmootherStats ScanLineSmoother::Smooth(double angle_min, double angle_increment,
+                                               double range_max, const std::vector<uint8_t>& usable,
+                                               std::vector<float>* ranges) const {
+  const ScanLineSmootherOptions& o = options_;
+  ScanLineSmootherStats stats;
+  if (!o.enabled || ranges->size() != usable.size()) return stats;
+  const int n = static_cast<int>(ranges->size());
+
+  // Runs of neighbouring returns; beams[] holds only the usable ones, index[] their beam.
+  std::vector<Beam> beams;
+  std::vector<int> index;
+  std::vector<std::pair<int, int>> pending;  // [first, last] into beams
+  int run_start = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!usable[i]) {
+      if (static_cast<int>(beams.size()) > run_start) {
+        pending.emplace_back(run_start, static_cast<int>(beams.size()) - 1);
+      }
+      run_start = static_cast<int>(beams.size());
+      continue;
+    }
+    const double angle = angle_min + i * angle_increment;
+    const double r = (*ranges)[i];
+    const Beam beam{angle, r, o.range_noise_constant + o.range_noise_fraction * r,
+                    r * std::cos(angle), r * std::sin(angle)};
+    if (static_cast<int>(beams.size()) > run_start &&
+        std::hypot(beam.x - beams.back().x, beam.y - beams.back().y) > o.max_point_gap) {
+      pending.emplace_back(run_start, static_cast<int>(beams.size()) - 1);
+      run_start = static_cast<int>(beams.size());
+    }
+    beams.push_back(beam);
+    index.push_back(i);
+  }
+  if (static_cast<int>(beams.size()) > run_start) {
+    pending.emplace_back(run_start, static_cast<int>(beams.size()) - 1);
+  }
+
+  while (!pending.empty()) {
+    const auto [first, last] = pending.back();
+    pending.pop_back();
+    if (last - first + 1 < o.min_points) continue;
+    if (std::hypot(beams[last].x - beams[first].x, beams[last].y - beams[first].y) < o.min_length) {
+      continue;
+    }
+    const LineFit fit = FitLine(beams, first, last, o);
+    if (!fit.ok) continue;
+    if (fit.chi2 > o.split_max_chi2) {
+      // Two walls (or more): split at the corner.
+      const int k = FurthestFromChord(beams, first, last);
+      if (k < 0) continue;
+      pending.emplace_back(first, k);
+      pending.emplace_back(k + 1, last);
+      continue;
+    }
+    if (fit.max_window > o.split_max_window) {
+      // A kink: cut the window off where it touches an end, else cut through its middle.
+      int k = (fit.window_first + fit.window_last) / 2;
+      if (fit.window_first == first) k = fit.window_last;
+      if (fit.window_last == last) k = fit.window_first - 1;
+      if (k < first || k >= last) continue;
+      pending.emplace_back(first, k);
+      pending.emplace_back(k + 1, last);
+      continue;
+    }
+    if (fit.max_z > o.split_max_z) {
+      // One wall with a stray return: leave that return out.
+      const int k = fit.max_z_index;
+      pending.emplace_back(first, k - 1);
+      pending.emplace_back(k + 1, last);
+      continue;
+    }
+    ++stats.segments;
+    // The returns at either end may belong to the next wall round a corner.
+    for (int i = first + o.end_guard; i <= last - o.end_guard; ++i) {
+      const double cosine = std::cos(fit.phi - beams[i].angle);
+      const double smoothed = fit.c / cosine;
+      if (cosine < o.min_incidence_cos || !(smoothed < range_max)) continue;
+      (*ranges)[index[i]] = static_cast<float>(smoothed);
+      ++stats.smoothed_beams;
+    }
+  }
+  return stats;
+}
+
+}  // namespace slam
+}  // namespace mrslam

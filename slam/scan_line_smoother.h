@@ -1,0 +1,72 @@
+#ifndef MRSLAM_SLAM_SCAN_LINE_SMOOTHER_H_
+#define MRSLAM_SLAM_SCAN_LINE_SMOOTHER_H_
+
+#include <cstdint>
+#include <vector>
+
+namespace mrslam {
+namespace slam {
+
+struct ScanLineSmootherOptions {
+  bool enabled = true;
+  // The laser's range noise: standard deviation = constant + fraction * range.
+  double range_noise_constant = 0.01;  // m
+  double range_noise_fraction = 0.01;
+  // Consecutive returns further apart than this (or a beam without a usable return) end a
+  // run of returns that may lie on one wall.
+  double max_point_gap = 0.2;  // m
+  // A run is split while its best line explains it badly: at the return furthest from the
+  // chord between its ends when the mean squared normalised residual is above
+  // split_max_chi2; around a stray return more than split_max_z standard deviations off.
+  double split_max_z = 4.0;
+  double split_max_chi2 = 2.0;
+  // ... or when some window of 3, 6, 12 or 24 consecutive returns lies to one side of it:
+  // their summed normalised residuals over sqrt(window) above this (a corner's few returns).
+  double split_max_window = 3.5;
+  // Returns this close (in beams) to either end of a line keep their raw ranges: a corner's
+  // returns could be on either wall.
+  int end_guard = 2;
+  // Pieces smaller than this keep their raw ranges.
+  int min_points = 10;
+  double min_length = 0.3;  // m, between the first and last return
+  // Beams meeting the line at a grazing angle (|cos| of the angle between beam and normal
+  // below this) keep their raw ranges: the line puts them poorly.
+  double min_incidence_cos = 0.2;
+  int fit_iterations = 4;
+};
+
+struct ScanLineSmootherStats {
+  int segments = 0;        // lines found and used
+  int smoothed_beams = 0;  // beams whose range was replaced by the line's
+};
+
+// Denoises a scan where it sees straight walls. Each return's range is replaced by the range
+// at which its beam meets the wall's line, fitted by maximum likelihood to the returns of that
+// wall under the laser's range noise (the bearing of a beam is exact; only its range is
+// noisy). Walls are found by splitting runs of neighbouring returns (split-and-merge's split
+// step) until each piece is explained by one line within the noise. A long wall's line averages
+// hundreds of returns, so its returns end up with a fraction of the raw noise; corners, clutter
+// and short pieces keep their raw ranges. It runs on the polar scan, before any matching.
+class ScanLineSmoother {
+ public:
+  explicit ScanLineSmoother(const ScanLineSmootherOptions& options = ScanLineSmootherOptions())
+      : options_(options) {}
+
+  // ranges: the scan's ranges, beam i at angle_min + i * angle_increment; usable[i] says
+  // whether beam i has a return to smooth (others break runs and are left alone). Replaces
+  // the ranges of beams on lines in place.
+  // A smoothed range must stay below range_max, or the beam keeps its raw range.
+  ScanLineSmootherStats Smooth(double angle_min, double angle_increment, double range_max,
+                               const std::vector<uint8_t>& usable,
+                               std::vector<float>* ranges) const;
+
+  const ScanLineSmootherOptions& options() const { return options_; }
+
+ private:
+  ScanLineSmootherOptions options_;
+};
+
+}  // namespace slam
+}  // namespace mrslam
+
+#endif  // MRSLAM_SLAM_SCAN_LINE_SMOOTHER_H_

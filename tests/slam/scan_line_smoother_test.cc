@@ -1,0 +1,130 @@
+#include "slam/scan_line_smoother.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "tests/slam/synthetic_world.h"
+
+namespace mrslam {
+namespace slam {
+namespace {
+
+// The synthetic world's noise is one standard deviation at every range.
+constexpr double kNoise = 0.02;
+
+ScanLineSmootherOptions ConstantNoiseOptions() {
+  ScanLineSmootherOptions options;
+  options.range_noise_constant = kNoise;
+  options.range_noise_fraction = 0.0;
+  return options;
+}
+
+std::vector<uint8_t> Usable(const LaserScan& scan) {
+  std::vector<uint8_t> usable(scan.ranges.size());
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    const float r = scan.ranges[i];
+    usable[i] = std::isfinite(r) && r >= scan.range_min && r < scan.range_max;
+  }
+  return usable;
+}
+
+Eigen::Vector2d WorldPoint(const LaserScan& scan, const Rigid2& pose, size_t beam, float range) {
+  const double angle = scan.angle_min + static_cast<double>(beam) * scan.angle_increment;
+  return pose * Eigen::Vector2d(range * std::cos(angle), range * std::sin(angle));
+}
+
+TEST_CASE("line smoothing moves wall returns onto their walls, and only along their beams",
+          "[slam][line_smoother]") {
+  const testing::SegmentWorld world = testing::MakeRoomWithFurniture();
+  const ScanLineSmoother smoother(ConstantNoiseOptions());
+  std::mt19937_64 rng(11);
+  for (const Rigid2& pose :
+       {Rigid2(2.0, 3.0, 0.3), Rigid2(5.5, 1.5, 2.0), Rigid2(1.2, 4.6, -1.0)}) {
+    INFO("pose " << pose.x() << ", " << pose.y() << ", " << pose.angle());
+    LaserScan scan = world.Scan(pose, 0.0, kNoise, &rng);
+    const std::vector<float> raw = scan.ranges;
+    const ScanLineSmootherStats stats = smoother.Smooth(scan.angle_min, scan.angle_increment,
+                                                        scan.range_max, Usable(scan), &scan.ranges);
+    CHECK(stats.segments >= 3);
+    double raw_sum = 0.0, smoothed_sum = 0.0, smoothed_max = 0.0;
+    int smoothed = 0, returns = 0;
+    for (size_t i = 0; i < raw.size(); ++i) {
+      if (!(raw[i] < scan.range_max)) {
+        CHECK(scan.ranges[i] == raw[i]);  // beams without a return are left alone
+        continue;
+      }
+      ++returns;
+      if (scan.ranges[i] == raw[i]) continue;
+      ++smoothed;
+      raw_sum += world.DistanceToNearestWall(WorldPoint(scan, pose, i, raw[i]));
+      const double d = world.DistanceToNearestWall(WorldPoint(scan, pose, i, scan.ranges[i]));
+      smoothed_sum += d;
+      smoothed_max = std::max(smoothed_max, d);
+    }
+    CHECK(stats.smoothed_beams == smoothed);
+    // Most returns lie on walls long enough to smooth.
+    CHECK(smoothed > returns / 2);
+    // A line averages many returns: far less than the raw noise is left.
+    CHECK(smoothed_sum / smoothed < 0.3 * raw_sum / smoothed);
+    // No line was fitted across a corner or a gap: that would move some returns well off
+    // every wall.
+    CHECK(smoothed_max < 2.0 * kNoise);
+  }
+}
+
+TEST_CASE("line smoothing leaves exact scans all but exact, corners included",
+          "[slam][line_smoother]") {
+  const testing::SegmentWorld world = testing::MakeRoomWithFurniture();
+  ScanLineSmootherOptions options = ConstantNoiseOptions();
+  options.range_noise_constant = 0.005;
+  const ScanLineSmoother smoother(options);
+  const Rigid2 pose(3.0, 2.0, 0.0);
+  LaserScan scan = world.Scan(pose, 0.0);
+  const std::vector<float> exact = scan.ranges;
+  smoother.Smooth(scan.angle_min, scan.angle_increment, scan.range_max, Usable(scan), &scan.ranges);
+  int returns = 0, exact_within_mm = 0;
+  for (size_t i = 0; i < exact.size(); ++i) {
+    if (!(exact[i] < scan.range_max)) continue;
+    INFO("beam " << i);
+    ++returns;
+    // A line may take in a corner's last returns only as far as the noise it is told of.
+    CHECK(std::abs(scan.ranges[i] - exact[i]) < options.range_noise_constant);
+    if (std::abs(scan.ranges[i] - exact[i]) < 0.001) ++exact_within_mm;
+  }
+  CHECK(exact_within_mm > 0.95 * returns);
+}
+
+TEST_CASE("line smoothing skips beams it is told to skip, and bad input", "[slam][line_smoother]") {
+  const testing::SegmentWorld world = testing::MakeRoomWithFurniture();
+  std::mt19937_64 rng(3);
+  LaserScan scan = world.Scan(Rigid2(2.0, 3.0, 0.3), 0.0, kNoise, &rng);
+  const std::vector<float> raw = scan.ranges;
+  std::vector<uint8_t> usable = Usable(scan);
+  for (size_t i = 100; i < 300; ++i) usable[i] = 0;
+  scan.ranges[5] = std::numeric_limits<float>::quiet_NaN();
+  usable[5] = 0;
+  ScanLineSmoother(ConstantNoiseOptions())
+      .Smooth(scan.angle_min, scan.angle_increment, scan.range_max, usable, &scan.ranges);
+  for (size_t i = 100; i < 300; ++i) CHECK(scan.ranges[i] == raw[i]);
+  CHECK(std::isnan(scan.ranges[5]));
+
+  // Disabled, or usable flags that do not fit the scan: nothing changes.
+  ScanLineSmootherOptions off = ConstantNoiseOptions();
+  off.enabled = false;
+  std::vector<float> ranges = raw;
+  CHECK(ScanLineSmoother(off)
+            .Smooth(scan.angle_min, scan.angle_increment, scan.range_max, Usable(scan), &ranges)
+            .smoothed_beams == 0);
+  CHECK(ranges == raw);
+  const std::vector<uint8_t> short_flags(10, 1);
+  CHECK(ScanLineSmoother(ConstantNoiseOptions())
+            .Smooth(scan.angle_min, scan.angle_increment, scan.range_max, short_flags, &ranges)
+            .smoothed_beams == 0);
+  CHECK(ranges == raw);
+}
+
+}  // namespace
+}  // namespace slam
+}  // namespace mrslam
