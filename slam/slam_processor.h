@@ -31,9 +31,10 @@ struct LocalConstraintOptions {
   int max_per_node = 6;        // spread evenly over the candidates' ages, oldest first
   // The information is the matcher's (from the raw range noise, and scaled down when its
   // residuals exceed it), times this; under the graph's Cauchy loss. Above 1 because the
-  // line fits average the noise; over seeds 1-8, 8 gave office / MIT 31 ATEs of 0.051 /
-  // 0.045 m, and 2 with the fits' own (smaller) noise 0.040 / 0.060 m.
-  double information_scale = 8.0;
+  // line smoother averages the noise. Over seeds 1-16 (17 Dec), office / MIT 31 ATEs were
+  // 0.038 / 0.025 m with 2, and 0.033 / 0.035 m with 4; over seeds 1-8, 0.037 / 0.030 m
+  // with 1 and 0.039 / 0.036 m with 8 (the value before the smoother).
+  double information_scale = 2.0;
   ScanToScanMatcherOptions matcher = MatcherForSmoothedScans();
 
   // The line smoother (SlamOptions::line_smoother) has already put wall returns on their

@@ -44,27 +44,31 @@ double ReadPositive(const YAML::Node& node, const std::string& key, const std::s
 }
 
 // The scenario's optional `slam:` section: resolution, map_period, update_distance,
-// update_angle, loop_closure (true/false). Unknown keys are errors (likely typos).
+// update_angle, loop_closure and line_smoothing (true/false). Unknown keys are errors
+// (likely typos).
 void ApplyScenarioSection(const sim::Scenario& scenario, SlamOptions* options,
                           double* map_period_s) {
   const YAML::Node& section = scenario.slam;
   if (!section || section.IsNull()) return;
   if (!section.IsMap()) throw InputError(scenario.path + ": key 'slam': expected a mapping");
-  static const std::set<std::string> known = {"resolution", "map_period", "update_distance",
-                                              "update_angle", "loop_closure"};
+  static const std::set<std::string> known = {"resolution",   "map_period",   "update_distance",
+                                              "update_angle", "loop_closure", "line_smoothing"};
   for (const auto& entry : section) {
     const std::string key = entry.first.as<std::string>();
     if (!known.count(key)) {
       throw InputError(scenario.path + ": key 'slam." + key +
                        "': unknown (expected resolution, map_period, update_distance, "
-                       "update_angle or loop_closure)");
+                       "update_angle, loop_closure or line_smoothing)");
     }
-    if (key == "loop_closure") {
+    if (key == "loop_closure" || key == "line_smoothing") {
+      bool value = false;
       try {
-        options->loop_closure.enabled = entry.second.as<bool>();
+        value = entry.second.as<bool>();
       } catch (const YAML::Exception&) {
-        throw InputError(scenario.path + ": key 'slam.loop_closure': expected true or false");
+        throw InputError(scenario.path + ": key 'slam." + key + "': expected true or false");
       }
+      if (key == "loop_closure") options->loop_closure.enabled = value;
+      if (key == "line_smoothing") options->line_smoother.enabled = value;
       continue;
     }
     const double value = ReadPositive(entry.second, key, scenario.path);

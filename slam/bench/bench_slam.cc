@@ -347,6 +347,8 @@ int Main(int argc, char** argv) {
   app.add_option("--line-smoother", options.line_smoother.enabled, "0/1");
   app.add_option("--line-split-z", options.line_smoother.split_max_z, "");
   app.add_option("--line-split-chi2", options.line_smoother.split_max_chi2, "");
+  app.add_option("--line-split-window", options.line_smoother.split_max_window, "");
+  app.add_option("--line-end-guard", options.line_smoother.end_guard, "beams");
   app.add_option("--line-min-points", options.line_smoother.min_points, "");
   app.add_option("--line-min-length", options.line_smoother.min_length, "m");
   app.add_option("--local", options.local_constraints.enabled, "local constraints 0/1");

@@ -84,9 +84,11 @@ TEST_CASE("a recorded run replays into the merger with the same transforms") {
   }
   CHECK(replay["ticks"].get<int>() > 10);
 
-  // Two maps straight out of the log.
-  const std::string merged = Capture(
-      bin + " merge --log " + log + " --robots Jade,Luna --at 30 --json 2>/dev/null", &code);
+  // Two maps straight out of the log: each robot's newest, as the live merger last saw them.
+  // (Not an earlier time: this small run's maps have few corners, and at 15-30 s a merge
+  // rests on 5 inliers or fails, depending on a few cells.)
+  const std::string merged =
+      Capture(bin + " merge --log " + log + " --robots Jade,Luna --json 2>/dev/null", &code);
   INFO(merged);
   CHECK(code == 0);
   const nlohmann::json result = nlohmann::json::parse(merged);

@@ -41,9 +41,10 @@ std::vector<Rigid2> PlanMotion(const Rigid2& start, const std::vector<Eigen::Vec
 }
 
 struct RunResult {
-  double max_error = 0.0;        // m, map-frame pose against truth, aligned at the start
-  double max_angle_error = 0.0;  // rad
-  double wall_fraction = 0.0;    // share of occupied cells within 1.5 cells of a true wall
+  double max_error = 0.0;           // m, map-frame pose against truth, aligned at the start
+  double max_angle_error = 0.0;     // rad
+  double wall_fraction = 0.0;       // share of occupied cells within 1.5 cells of a true wall
+  double mean_wall_distance = 0.0;  // m, from occupied cell centres to the nearest true wall
   size_t occupied = 0;
 };
 
@@ -51,7 +52,8 @@ struct RunResult {
 // scans to a SlamProcessor.
 // node_truth, when given, collects the true pose of each pose-graph node.
 RunResult Run(const SegmentWorld& world, const std::vector<Rigid2>& truth, SlamProcessor* slam,
-              double slip = 0.05, uint64_t seed = 1, std::vector<Rigid2>* node_truth = nullptr) {
+              double slip = 0.05, uint64_t seed = 1, std::vector<Rigid2>* node_truth = nullptr,
+              double range_noise = 0.01) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> unit(0.0, 1.0);
   Rigid2 odometry = truth.front();
@@ -75,7 +77,7 @@ RunResult Run(const SegmentWorld& world, const std::vector<Rigid2>& truth, SlamP
     slam->AddOdometry({time, odometry});
     if (i % kOdometryPerScan != 0) continue;
     const int64_t nodes_before = slam->counters().nodes;
-    slam->AddScan(world.Scan(truth[i], time, 0.01, &rng));
+    slam->AddScan(world.Scan(truth[i], time, range_noise, &rng));
     if (node_truth && slam->counters().nodes > nodes_before) node_truth->push_back(truth[i]);
     const Rigid2 estimate = truth.front() * slam->pose().pose;
     result.max_error =
@@ -90,10 +92,13 @@ RunResult Run(const SegmentWorld& world, const std::vector<Rigid2>& truth, SlamP
       if (grid.at(x, y) != kCellOccupied) continue;
       ++result.occupied;
       const Eigen::Vector2d world_point = truth.front() * grid.geometry.CellCenter(x, y);
-      if (world.DistanceToNearestWall(world_point) <= 1.5 * grid.resolution()) ++near;
+      const double distance = world.DistanceToNearestWall(world_point);
+      result.mean_wall_distance += distance;
+      if (distance <= 1.5 * grid.resolution()) ++near;
     }
   }
   result.wall_fraction = result.occupied ? static_cast<double>(near) / result.occupied : 0.0;
+  if (result.occupied) result.mean_wall_distance /= static_cast<double>(result.occupied);
   return result;
 }
 
@@ -213,6 +218,32 @@ TEST_CASE("driving through two rooms with drifting odometry stays accurate", "[s
   CHECK(result.wall_fraction > 0.95);
   CHECK(slam.counters().rejected_matches == 0);
   CHECK(slam.counters().degenerate == 0);
+}
+
+TEST_CASE("line smoothing puts the map's walls closer to the true walls", "[slam][processor]") {
+  const SegmentWorld world = testing::MakeTwoRooms();
+  const std::vector<Rigid2> truth = PlanMotion(
+      Rigid2(1.0, 0.8, 0.0),
+      {{5.0, 0.8}, {5.0, 2.5}, {8.5, 2.5}, {8.5, 4.0}, {7.0, 4.2}, {6.5, 2.5}, {3.0, 2.5}}, 0.5,
+      1.0);
+  // A noisy laser (4 cm at every range), which the smoother is told of.
+  constexpr double kRangeNoise = 0.04;
+  SlamOptions options;
+  options.line_smoother.range_noise_constant = kRangeNoise;
+  options.line_smoother.range_noise_fraction = 0.0;
+  SlamProcessor smoothed(options);
+  const RunResult with = Run(world, truth, &smoothed, 0.05, 1, nullptr, kRangeNoise);
+  options.line_smoother.enabled = false;
+  SlamProcessor raw(options);
+  const RunResult without = Run(world, truth, &raw, 0.05, 1, nullptr, kRangeNoise);
+  INFO("occupied cells' mean distance to the walls: "
+       << with.mean_wall_distance * 100 << " cm smoothed, " << without.mean_wall_distance * 100
+       << " cm raw");
+  CHECK(smoothed.counters().smoothed_beams > smoothed.counters().scans * 200);
+  CHECK(raw.counters().smoothed_beams == 0);
+  CHECK(with.mean_wall_distance < 0.8 * without.mean_wall_distance);
+  CHECK(with.max_error < 0.06);
+  CHECK(with.wall_fraction > 0.9);
 }
 
 // Two laps of the two rooms: the second lap revisits what the first mapped.
