@@ -202,12 +202,17 @@ TEST_CASE("rotating in place at 1 rad/s does not smear the map", "[slam][process
   CHECK(slam.counters().rejected_matches == 0);
 }
 
-TEST_CASE("driving through two rooms with drifting odometry stays accurate", "[slam][processor]") {
-  const SegmentWorld world = testing::MakeTwoRooms();
-  const std::vector<Rigid2> truth = PlanMotion(
+// One pass through the two rooms, into the second and back.
+std::vector<Rigid2> ThroughTwoRooms() {
+  return PlanMotion(
       Rigid2(1.0, 0.8, 0.0),
       {{5.0, 0.8}, {5.0, 2.5}, {8.5, 2.5}, {8.5, 4.0}, {7.0, 4.2}, {6.5, 2.5}, {3.0, 2.5}}, 0.5,
       1.0);
+}
+
+TEST_CASE("driving through two rooms with drifting odometry stays accurate", "[slam][processor]") {
+  const SegmentWorld world = testing::MakeTwoRooms();
+  const std::vector<Rigid2> truth = ThroughTwoRooms();
   SlamProcessor slam;
   const RunResult result = Run(world, truth, &slam, 0.05);
   INFO("max error " << result.max_error << " m, " << result.max_angle_error << " rad, "
@@ -222,10 +227,7 @@ TEST_CASE("driving through two rooms with drifting odometry stays accurate", "[s
 
 TEST_CASE("line smoothing puts the map's walls closer to the true walls", "[slam][processor]") {
   const SegmentWorld world = testing::MakeTwoRooms();
-  const std::vector<Rigid2> truth = PlanMotion(
-      Rigid2(1.0, 0.8, 0.0),
-      {{5.0, 0.8}, {5.0, 2.5}, {8.5, 2.5}, {8.5, 4.0}, {7.0, 4.2}, {6.5, 2.5}, {3.0, 2.5}}, 0.5,
-      1.0);
+  const std::vector<Rigid2> truth = ThroughTwoRooms();
   // A noisy laser (4 cm at every range), which the smoother is told of.
   constexpr double kRangeNoise = 0.04;
   SlamOptions options;
@@ -358,10 +360,7 @@ TEST_CASE("loop closure is deterministic: the same input gives the same poses an
 
 TEST_CASE("online calibration recovers a systematic odometry scale", "[slam][processor]") {
   const SegmentWorld world = testing::MakeTwoRooms();
-  const std::vector<Rigid2> truth = PlanMotion(
-      Rigid2(1.0, 0.8, 0.0),
-      {{5.0, 0.8}, {5.0, 2.5}, {8.5, 2.5}, {8.5, 4.0}, {7.0, 4.2}, {6.5, 2.5}, {3.0, 2.5}}, 0.5,
-      1.0);
+  const std::vector<Rigid2> truth = ThroughTwoRooms();
   // Run() scales odometry by 1 + 0.3 slip in translation and 1 + slip in rotation.
   const double slip = 0.1;
   SlamOptions on;
