@@ -26,16 +26,17 @@ struct LineFit {
 };
 
 struct Beam {
-  double angle, range, sigma, x, y;
+  double angle, range, sigma, weight, x, y;  // weight = 1 / sigma^2
 };
 
+// prefix is scratch space, kept by the caller so that fits do not allocate.
 LineFit FitLine(const std::vector<Beam>& beams, int first, int last,
-                const ScanLineSmootherOptions& o) {
+                const ScanLineSmootherOptions& o, std::vector<double>* prefix_sums) {
   LineFit fit;
   // Start: principal axes of the points, weighted by their noise.
   double sw = 0, sx = 0, sy = 0;
   for (int i = first; i <= last; ++i) {
-    const double w = 1.0 / (beams[i].sigma * beams[i].sigma);
+    const double w = beams[i].weight;
     sw += w;
     sx += w * beams[i].x;
     sy += w * beams[i].y;
@@ -43,7 +44,7 @@ LineFit FitLine(const std::vector<Beam>& beams, int first, int last,
   const double mx = sx / sw, my = sy / sw;
   double a = 0, b = 0, cc = 0;
   for (int i = first; i <= last; ++i) {
-    const double w = 1.0 / (beams[i].sigma * beams[i].sigma);
+    const double w = beams[i].weight;
     const double dx = beams[i].x - mx, dy = beams[i].y - my;
     a += w * dx * dx;
     b += w * dx * dy;
@@ -70,7 +71,7 @@ LineFit FitLine(const std::vector<Beam>& beams, int first, int last,
       const double predicted = c / cosine;
       const Eigen::Vector2d jacobian(c * std::sin(phi - beams[i].angle) / (cosine * cosine),
                                      1.0 / cosine);
-      const double w = 1.0 / (beams[i].sigma * beams[i].sigma);
+      const double w = beams[i].weight;
       h += w * jacobian * jacobian.transpose();
       g += w * jacobian * (beams[i].range - predicted);
       ++used;
@@ -86,7 +87,8 @@ LineFit FitLine(const std::vector<Beam>& beams, int first, int last,
   double chi2 = 0.0;
   // Signed normalised residuals, for the runs of one sign that a kink leaves (grazing
   // beams count as 0).
-  std::vector<double> prefix(last - first + 2, 0.0);
+  std::vector<double>& prefix = *prefix_sums;
+  prefix.assign(last - first + 2, 0.0);
   for (int i = first; i <= last; ++i) {
     const double cosine = std::cos(phi - beams[i].angle);
     double signed_z = 0.0;
@@ -145,13 +147,13 @@ int FurthestFromChord(const std::vector<Beam>& beams, int first, int last) {
 
 }  // namespace
 
-ScanLineSmootherStats ScanLineSmoother::Smooth(double angle_min, double angle_increment,
-                                               double range_max, const std::vector<uint8_t>& usable,
+ScanLineSmootherStats ScanLineSmoother::Smooth(const LaserScan& scan, const std::vector<char>& skip,
                                                std::vector<float>* ranges) const {
   const ScanLineSmootherOptions& o = options_;
   ScanLineSmootherStats stats;
-  if (!o.enabled || ranges->size() != usable.size()) return stats;
-  const int n = static_cast<int>(ranges->size());
+  *ranges = scan.ranges;
+  const int n = static_cast<int>(scan.ranges.size());
+  if (!o.enabled || (!skip.empty() && static_cast<int>(skip.size()) != n)) return stats;
 
   // Runs of neighbouring returns; beams[] holds only the usable ones, index[] their beam.
   std::vector<Beam> beams;
@@ -159,17 +161,20 @@ ScanLineSmootherStats ScanLineSmoother::Smooth(double angle_min, double angle_in
   std::vector<std::pair<int, int>> pending;  // [first, last] into beams
   int run_start = 0;
   for (int i = 0; i < n; ++i) {
-    if (!usable[i]) {
+    const float r = scan.ranges[i];
+    const bool usable =
+        (skip.empty() || !skip[i]) && std::isfinite(r) && r >= scan.range_min && r < scan.range_max;
+    if (!usable) {
       if (static_cast<int>(beams.size()) > run_start) {
         pending.emplace_back(run_start, static_cast<int>(beams.size()) - 1);
       }
       run_start = static_cast<int>(beams.size());
       continue;
     }
-    const double angle = angle_min + i * angle_increment;
-    const double r = (*ranges)[i];
-    const Beam beam{angle, r, o.range_noise_constant + o.range_noise_fraction * r,
-                    r * std::cos(angle), r * std::sin(angle)};
+    const double angle = scan.angle_min + i * static_cast<double>(scan.angle_increment);
+    const double sigma = o.range_noise_constant + o.range_noise_fraction * r;
+    const Beam beam{
+        angle, r, sigma, 1.0 / (sigma * sigma), r * std::cos(angle), r * std::sin(angle)};
     if (static_cast<int>(beams.size()) > run_start &&
         std::hypot(beam.x - beams.back().x, beam.y - beams.back().y) > o.max_point_gap) {
       pending.emplace_back(run_start, static_cast<int>(beams.size()) - 1);
@@ -182,6 +187,7 @@ ScanLineSmootherStats ScanLineSmoother::Smooth(double angle_min, double angle_in
     pending.emplace_back(run_start, static_cast<int>(beams.size()) - 1);
   }
 
+  std::vector<double> prefix_sums;
   while (!pending.empty()) {
     const auto [first, last] = pending.back();
     pending.pop_back();
@@ -189,7 +195,7 @@ ScanLineSmootherStats ScanLineSmoother::Smooth(double angle_min, double angle_in
     if (std::hypot(beams[last].x - beams[first].x, beams[last].y - beams[first].y) < o.min_length) {
       continue;
     }
-    const LineFit fit = FitLine(beams, first, last, o);
+    const LineFit fit = FitLine(beams, first, last, o, &prefix_sums);
     if (!fit.ok) continue;
     if (fit.chi2 > o.split_max_chi2) {
       // Two walls (or more): split at the corner.
@@ -221,7 +227,7 @@ ScanLineSmootherStats ScanLineSmoother::Smooth(double angle_min, double angle_in
     for (int i = first + o.end_guard; i <= last - o.end_guard; ++i) {
       const double cosine = std::cos(fit.phi - beams[i].angle);
       const double smoothed = fit.c / cosine;
-      if (cosine < o.min_incidence_cos || !(smoothed < range_max)) continue;
+      if (cosine < o.min_incidence_cos || !(smoothed < scan.range_max)) continue;
       (*ranges)[index[i]] = static_cast<float>(smoothed);
       ++stats.smoothed_beams;
     }

@@ -1,8 +1,9 @@
 #ifndef MRSLAM_SLAM_SCAN_LINE_SMOOTHER_H_
 #define MRSLAM_SLAM_SCAN_LINE_SMOOTHER_H_
 
-#include <cstdint>
 #include <vector>
+
+#include "slam/sensor_data.h"
 
 namespace mrslam {
 namespace slam {
@@ -52,12 +53,12 @@ class ScanLineSmoother {
   explicit ScanLineSmoother(const ScanLineSmootherOptions& options = ScanLineSmootherOptions())
       : options_(options) {}
 
-  // ranges: the scan's ranges, beam i at angle_min + i * angle_increment; usable[i] says
-  // whether beam i has a return to smooth (others break runs and are left alone). Replaces
-  // the ranges of beams on lines in place.
-  // A smoothed range must stay below range_max, or the beam keeps its raw range.
-  ScanLineSmootherStats Smooth(double angle_min, double angle_increment, double range_max,
-                               const std::vector<uint8_t>& usable,
+  // Writes the scan's ranges to *ranges, those of beams on lines smoothed. A beam is smoothed
+  // only when it has a return (finite, in [range_min, range_max)) and skip[i] is 0; skip may
+  // be empty (skip none). A smoothed range stays below range_max, or the beam keeps its raw
+  // range. With the smoother disabled, or skip of another size than the scan, *ranges is the
+  // raw ranges.
+  ScanLineSmootherStats Smooth(const LaserScan& scan, const std::vector<char>& skip,
                                std::vector<float>* ranges) const;
 
   const ScanLineSmootherOptions& options() const { return options_; }

@@ -126,20 +126,14 @@ bool SlamProcessor::ExtractBeams(const LaserScan& scan) {
   const float clear =
       static_cast<float>(std::min<double>(options_.no_return_clear_distance, scan.range_max));
   MarkForegroundClusters(scan);
-  ranges_ = scan.ranges;
-  if (options_.line_smoother.enabled) {
-    usable_.resize(n);
-    for (size_t i = 0; i < n; ++i) {
-      const float r = scan.ranges[i];
-      usable_[i] = !dropped_[i] && std::isfinite(r) && r >= scan.range_min && r < scan.range_max;
-    }
-    const ScanLineSmootherStats stats = line_smoother_.Smooth(scan.angle_min, scan.angle_increment,
-                                                              scan.range_max, usable_, &ranges_);
-    counters_.smoothed_beams += stats.smoothed_beams;
-  }
+  // Foreground clusters stay as they are: they are dropped below.
+  const bool smooth = options_.line_smoother.enabled;
+  if (smooth)
+    counters_.smoothed_beams += line_smoother_.Smooth(scan, dropped_, &ranges_).smoothed_beams;
+  const std::vector<float>& ranges = smooth ? ranges_ : scan.ranges;
   for (size_t i = 0; i < n; ++i) {
     if (dropped_[i]) continue;
-    const float r = ranges_[i];
+    const float r = ranges[i];
     if (!std::isfinite(r) || r < scan.range_min) continue;  // NaN, inf, too close: no use
     if (r >= scan.range_max) {
       no_return_robot_.emplace_back(clear * cos_table_[i], clear * sin_table_[i]);

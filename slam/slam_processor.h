@@ -260,9 +260,8 @@ class SlamProcessor {
   std::vector<float> cos_table_, sin_table_;
   float table_angle_min_ = 0.0f, table_angle_increment_ = 0.0f;
   std::vector<Eigen::Vector2d> hits_robot_, no_return_robot_;
-  std::vector<char> dropped_;    // per beam: part of a small foreground cluster
-  std::vector<float> ranges_;    // the scan's ranges after line smoothing
-  std::vector<uint8_t> usable_;  // per beam: a return the smoother may move
+  std::vector<char> dropped_;  // per beam: part of a small foreground cluster
+  std::vector<float> ranges_;  // the scan's ranges after line smoothing
   std::vector<Eigen::Vector2d> hits_map_, miss_ends_map_, no_return_map_;
   SlamCounters counters_;
 };

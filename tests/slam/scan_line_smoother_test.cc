@@ -21,15 +21,6 @@ ScanLineSmootherOptions ConstantNoiseOptions() {
   return options;
 }
 
-std::vector<uint8_t> Usable(const LaserScan& scan) {
-  std::vector<uint8_t> usable(scan.ranges.size());
-  for (size_t i = 0; i < scan.ranges.size(); ++i) {
-    const float r = scan.ranges[i];
-    usable[i] = std::isfinite(r) && r >= scan.range_min && r < scan.range_max;
-  }
-  return usable;
-}
-
 Eigen::Vector2d WorldPoint(const LaserScan& scan, const Rigid2& pose, size_t beam, float range) {
   const double angle = scan.angle_min + static_cast<double>(beam) * scan.angle_increment;
   return pose * Eigen::Vector2d(range * std::cos(angle), range * std::sin(angle));
@@ -45,8 +36,9 @@ TEST_CASE("line smoothing moves wall returns onto their walls, and only along th
     INFO("pose " << pose.x() << ", " << pose.y() << ", " << pose.angle());
     LaserScan scan = world.Scan(pose, 0.0, kNoise, &rng);
     const std::vector<float> raw = scan.ranges;
-    const ScanLineSmootherStats stats = smoother.Smooth(scan.angle_min, scan.angle_increment,
-                                                        scan.range_max, Usable(scan), &scan.ranges);
+    std::vector<float> out;
+    const ScanLineSmootherStats stats = smoother.Smooth(scan, {}, &out);
+    scan.ranges.swap(out);
     CHECK(stats.segments >= 3);
     double raw_sum = 0.0, smoothed_sum = 0.0, smoothed_max = 0.0;
     int smoothed = 0, returns = 0;
@@ -83,7 +75,9 @@ TEST_CASE("line smoothing leaves exact scans all but exact, corners included",
   const Rigid2 pose(3.0, 2.0, 0.0);
   LaserScan scan = world.Scan(pose, 0.0);
   const std::vector<float> exact = scan.ranges;
-  smoother.Smooth(scan.angle_min, scan.angle_increment, scan.range_max, Usable(scan), &scan.ranges);
+  std::vector<float> smoothed;
+  smoother.Smooth(scan, {}, &smoothed);
+  scan.ranges.swap(smoothed);
   int returns = 0, exact_within_mm = 0;
   for (size_t i = 0; i < exact.size(); ++i) {
     if (!(exact[i] < scan.range_max)) continue;
@@ -101,27 +95,24 @@ TEST_CASE("line smoothing skips beams it is told to skip, and bad input", "[slam
   std::mt19937_64 rng(3);
   LaserScan scan = world.Scan(Rigid2(2.0, 3.0, 0.3), 0.0, kNoise, &rng);
   const std::vector<float> raw = scan.ranges;
-  std::vector<uint8_t> usable = Usable(scan);
-  for (size_t i = 100; i < 300; ++i) usable[i] = 0;
+  std::vector<char> skip(scan.ranges.size(), 0);
+  for (size_t i = 100; i < 300; ++i) skip[i] = 1;
   scan.ranges[5] = std::numeric_limits<float>::quiet_NaN();
-  usable[5] = 0;
-  ScanLineSmoother(ConstantNoiseOptions())
-      .Smooth(scan.angle_min, scan.angle_increment, scan.range_max, usable, &scan.ranges);
-  for (size_t i = 100; i < 300; ++i) CHECK(scan.ranges[i] == raw[i]);
-  CHECK(std::isnan(scan.ranges[5]));
+  std::vector<float> smoothed;
+  const ScanLineSmoother smoother(ConstantNoiseOptions());
+  CHECK(smoother.Smooth(scan, skip, &smoothed).smoothed_beams > 100);
+  for (size_t i = 100; i < 300; ++i) CHECK(smoothed[i] == raw[i]);
+  CHECK(std::isnan(smoothed[5]));
+  scan.ranges = raw;
 
-  // Disabled, or usable flags that do not fit the scan: nothing changes.
+  // Disabled, or skip flags that do not fit the scan: the raw ranges.
   ScanLineSmootherOptions off = ConstantNoiseOptions();
   off.enabled = false;
-  std::vector<float> ranges = raw;
-  CHECK(ScanLineSmoother(off)
-            .Smooth(scan.angle_min, scan.angle_increment, scan.range_max, Usable(scan), &ranges)
-            .smoothed_beams == 0);
+  std::vector<float> ranges;
+  CHECK(ScanLineSmoother(off).Smooth(scan, {}, &ranges).smoothed_beams == 0);
   CHECK(ranges == raw);
-  const std::vector<uint8_t> short_flags(10, 1);
-  CHECK(ScanLineSmoother(ConstantNoiseOptions())
-            .Smooth(scan.angle_min, scan.angle_increment, scan.range_max, short_flags, &ranges)
-            .smoothed_beams == 0);
+  const std::vector<char> short_flags(10, 0);
+  CHECK(smoother.Smooth(scan, short_flags, &ranges).smoothed_beams == 0);
   CHECK(ranges == raw);
 }
 
