@@ -25,9 +25,7 @@ struct LineFit {
   int window_first = -1, window_last = -1;
 };
 
-struct Beam {
-  double angle, range, sigma, weight, x, y;  // weight = 1 / sigma^2
-};
+using Beam = ScanLineSmoother::Beam;
 
 // prefix is scratch space, kept by the caller so that fits do not allocate.
 LineFit FitLine(const std::vector<Beam>& beams, int first, int last,
@@ -148,22 +146,25 @@ int FurthestFromChord(const std::vector<Beam>& beams, int first, int last) {
 }  // namespace
 
 ScanLineSmootherStats ScanLineSmoother::Smooth(const LaserScan& scan, const std::vector<char>& skip,
-                                               std::vector<float>* ranges) const {
+                                               std::vector<float>* ranges) {
   const ScanLineSmootherOptions& o = options_;
   ScanLineSmootherStats stats;
   *ranges = scan.ranges;
   const int n = static_cast<int>(scan.ranges.size());
   if (!o.enabled || (!skip.empty() && static_cast<int>(skip.size()) != n)) return stats;
 
-  // Runs of neighbouring returns; beams[] holds only the usable ones, index[] their beam.
-  std::vector<Beam> beams;
-  std::vector<int> index;
-  std::vector<std::pair<int, int>> pending;  // [first, last] into beams
+  // Runs of neighbouring returns; beams holds only the usable ones, index their beam.
+  std::vector<Beam>& beams = beams_;
+  std::vector<int>& index = index_;
+  std::vector<std::pair<int, int>>& pending = pending_;
+  beams.clear();
+  index.clear();
+  pending.clear();
+  directions_.Update(scan);
   int run_start = 0;
   for (int i = 0; i < n; ++i) {
     const float r = scan.ranges[i];
-    const bool usable =
-        (skip.empty() || !skip[i]) && std::isfinite(r) && r >= scan.range_min && r < scan.range_max;
+    const bool usable = (skip.empty() || !skip[i]) && IsReturn(scan, r);
     if (!usable) {
       if (static_cast<int>(beams.size()) > run_start) {
         pending.emplace_back(run_start, static_cast<int>(beams.size()) - 1);
@@ -174,7 +175,7 @@ ScanLineSmootherStats ScanLineSmoother::Smooth(const LaserScan& scan, const std:
     const double angle = scan.angle_min + i * static_cast<double>(scan.angle_increment);
     const double sigma = o.range_noise_constant + o.range_noise_fraction * r;
     const Beam beam{
-        angle, r, sigma, 1.0 / (sigma * sigma), r * std::cos(angle), r * std::sin(angle)};
+        angle, r, sigma, 1.0 / (sigma * sigma), r * directions_.Cos(i), r * directions_.Sin(i)};
     if (static_cast<int>(beams.size()) > run_start &&
         std::hypot(beam.x - beams.back().x, beam.y - beams.back().y) > o.max_point_gap) {
       pending.emplace_back(run_start, static_cast<int>(beams.size()) - 1);
@@ -187,7 +188,7 @@ ScanLineSmootherStats ScanLineSmoother::Smooth(const LaserScan& scan, const std:
     pending.emplace_back(run_start, static_cast<int>(beams.size()) - 1);
   }
 
-  std::vector<double> prefix_sums;
+  std::vector<double>& prefix_sums = prefix_sums_;
   while (!pending.empty()) {
     const auto [first, last] = pending.back();
     pending.pop_back();

@@ -1,8 +1,10 @@
 #ifndef MRSLAM_SLAM_SCAN_LINE_SMOOTHER_H_
 #define MRSLAM_SLAM_SCAN_LINE_SMOOTHER_H_
 
+#include <utility>
 #include <vector>
 
+#include "common/beam_directions.h"
 #include "slam/sensor_data.h"
 
 namespace mrslam {
@@ -58,13 +60,25 @@ class ScanLineSmoother {
   // be empty (skip none). A smoothed range stays below range_max, or the beam keeps its raw
   // range. With the smoother disabled, or skip of another size than the scan, *ranges is the
   // raw ranges.
+  // Not const: it reuses its buffers, so that a scan costs no allocation once warmed up.
   ScanLineSmootherStats Smooth(const LaserScan& scan, const std::vector<char>& skip,
-                               std::vector<float>* ranges) const;
+                               std::vector<float>* ranges);
 
   const ScanLineSmootherOptions& options() const { return options_; }
 
+  // One usable return as the line fits see it (weight = 1 / sigma^2, x and y in the scan's
+  // frame). Public only so that the fitting functions in the .cc can name it.
+  struct Beam {
+    double angle, range, sigma, weight, x, y;
+  };
+
  private:
   ScanLineSmootherOptions options_;
+  BeamDirections directions_;
+  std::vector<Beam> beams_;
+  std::vector<int> index_;                    // each of beams_' beam in the scan
+  std::vector<std::pair<int, int>> pending_;  // runs [first, last] into beams_, to fit
+  std::vector<double> prefix_sums_;           // FitLine's scratch
 };
 
 }  // namespace slam

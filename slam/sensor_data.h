@@ -1,6 +1,7 @@
 #ifndef MRSLAM_SLAM_SENSOR_DATA_H_
 #define MRSLAM_SLAM_SENSOR_DATA_H_
 
+#include <cmath>
 #include <vector>
 
 #include "common/rigid2.h"
@@ -25,6 +26,15 @@ struct LaserScan {
   float range_max = 0.0f;
   std::vector<float> ranges;
 };
+
+// A range that is a return: finite and in [range_min, range_max).
+inline bool IsReturn(const LaserScan& scan, float range) {
+  return std::isfinite(range) && range >= scan.range_min && range < scan.range_max;
+}
+// A range that says "nothing within range_max" (finite, so inf and NaN are neither).
+inline bool IsNoReturn(const LaserScan& scan, float range) {
+  return std::isfinite(range) && range >= scan.range_max;
+}
 
 }  // namespace slam
 }  // namespace mrslam

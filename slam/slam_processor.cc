@@ -111,18 +111,7 @@ bool SlamProcessor::ExtractBeams(const LaserScan& scan) {
       !(scan.range_min < scan.range_max)) {
     return false;
   }
-  if (cos_table_.size() != n || table_angle_min_ != scan.angle_min ||
-      table_angle_increment_ != scan.angle_increment) {
-    cos_table_.resize(n);
-    sin_table_.resize(n);
-    for (size_t i = 0; i < n; ++i) {
-      const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-      cos_table_[i] = static_cast<float>(std::cos(angle));
-      sin_table_[i] = static_cast<float>(std::sin(angle));
-    }
-    table_angle_min_ = scan.angle_min;
-    table_angle_increment_ = scan.angle_increment;
-  }
+  directions_.Update(scan);
   const float clear =
       static_cast<float>(std::min<double>(options_.no_return_clear_distance, scan.range_max));
   MarkForegroundClusters(scan);
@@ -134,12 +123,14 @@ bool SlamProcessor::ExtractBeams(const LaserScan& scan) {
   for (size_t i = 0; i < n; ++i) {
     if (dropped_[i]) continue;
     const float r = ranges[i];
-    if (!std::isfinite(r) || r < scan.range_min) continue;  // NaN, inf, too close: no use
-    if (r >= scan.range_max) {
-      no_return_robot_.emplace_back(clear * cos_table_[i], clear * sin_table_[i]);
-    } else {
-      hits_robot_.emplace_back(r * cos_table_[i], r * sin_table_[i]);
-    }
+    // In float, as the points always were: the benchmarks' figures depend on every bit.
+    const float c = static_cast<float>(directions_.Cos(i));
+    const float s = static_cast<float>(directions_.Sin(i));
+    if (IsReturn(scan, r)) {
+      hits_robot_.emplace_back(r * c, r * s);
+    } else if (IsNoReturn(scan, r)) {
+      no_return_robot_.emplace_back(clear * c, clear * s);
+    }  // NaN, inf, too close: no use
   }
   return static_cast<int>(hits_robot_.size()) >= options_.min_valid_returns;
 }
@@ -149,14 +140,11 @@ void SlamProcessor::MarkForegroundClusters(const LaserScan& scan) {
   dropped_.assign(n, 0);
   if (!(options_.max_foreground_cluster_width > 0.0)) return;
   const double jump = options_.foreground_cluster_jump;
-  auto is_hit = [&](size_t i) {
-    const float r = scan.ranges[i];
-    return std::isfinite(r) && r >= scan.range_min && r < scan.range_max;
-  };
+  auto is_hit = [&](size_t i) { return IsReturn(scan, scan.ranges[i]); };
   // Range of beam i for the neighbour test: no return is infinitely far.
   auto far_range = [&](size_t i) {
     const float r = scan.ranges[i];
-    if (std::isfinite(r) && r >= scan.range_max) return 1e9;
+    if (IsNoReturn(scan, r)) return 1e9;
     return is_hit(i) ? static_cast<double>(r) : -1.0;  // NaN / too close: unknown
   };
   size_t a = 0;

@@ -6,6 +6,7 @@
 #include <deque>
 #include <vector>
 
+#include "common/beam_directions.h"
 #include "common/occupancy_grid.h"
 #include "common/rigid2.h"
 #include "slam/loop_closure.h"
@@ -257,8 +258,7 @@ class SlamProcessor {
   Rigid2 last_update_pose_;  // pose at the last map update
 
   // Reused buffers: no allocations per scan once warmed up.
-  std::vector<float> cos_table_, sin_table_;
-  float table_angle_min_ = 0.0f, table_angle_increment_ = 0.0f;
+  BeamDirections directions_;
   std::vector<Eigen::Vector2d> hits_robot_, no_return_robot_;
   std::vector<char> dropped_;  // per beam: part of a small foreground cluster
   std::vector<float> ranges_;  // the scan's ranges after line smoothing

@@ -20,24 +20,13 @@ VelocityCommand Wanderer::Update(const LaserScan& scan) {
   double ahead = scan.range_max;
   double left_space = 0.0, right_space = 0.0;
   const size_t n = scan.ranges.size();
-  if (beam_cos_.size() != n || cached_angle_min_ != scan.angle_min ||
-      cached_increment_ != scan.angle_increment) {
-    cached_angle_min_ = scan.angle_min;
-    cached_increment_ = scan.angle_increment;
-    beam_cos_.resize(n);
-    beam_sin_.resize(n);
-    for (size_t i = 0; i < n; ++i) {
-      const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-      beam_cos_[i] = std::cos(angle);
-      beam_sin_[i] = std::sin(angle);
-    }
-  }
+  directions_.Update(scan);
   for (size_t i = 0; i < n; ++i) {
     const double range = scan.ranges[i] <= scan.range_max ? scan.ranges[i] : scan.range_max;
-    const double x = range * beam_cos_[i];
-    const double y = range * beam_sin_[i];
+    const double x = range * directions_.Cos(i);
+    const double y = range * directions_.Sin(i);
     if (x > 0.0 && std::abs(y) < half_width) ahead = std::min(ahead, x - o.robot_radius);
-    if (beam_sin_[i] > 0.0) {
+    if (directions_.Sin(i) > 0.0) {
       left_space += range;
     } else {
       right_space += range;

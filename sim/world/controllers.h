@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/beam_directions.h"
 #include "common/rigid2.h"
 #include "sim/world/random.h"
 #include "sim/world/sensor_data.h"
@@ -43,9 +44,7 @@ class Wanderer {
   double next_change_s_ = -1.0;
   int turn_direction_ = 0;  // 0 when not turning, else +1 (left) / -1 (right)
   // Beam directions of the last scan geometry seen, so cos/sin run once, not per scan.
-  float cached_angle_min_ = 0.0f;
-  float cached_increment_ = 0.0f;
-  std::vector<double> beam_cos_, beam_sin_;
+  BeamDirections directions_;
 };
 
 struct RouteFollowerOptions {

@@ -29,7 +29,7 @@ Eigen::Vector2d WorldPoint(const LaserScan& scan, const Rigid2& pose, size_t bea
 TEST_CASE("line smoothing moves wall returns onto their walls, and only along their beams",
           "[slam][line_smoother]") {
   const testing::SegmentWorld world = testing::MakeRoomWithFurniture();
-  const ScanLineSmoother smoother(ConstantNoiseOptions());
+  ScanLineSmoother smoother(ConstantNoiseOptions());
   std::mt19937_64 rng(11);
   for (const Rigid2& pose :
        {Rigid2(2.0, 3.0, 0.3), Rigid2(5.5, 1.5, 2.0), Rigid2(1.2, 4.6, -1.0)}) {
@@ -71,7 +71,7 @@ TEST_CASE("line smoothing leaves exact scans all but exact, corners included",
   const testing::SegmentWorld world = testing::MakeRoomWithFurniture();
   ScanLineSmootherOptions options = ConstantNoiseOptions();
   options.range_noise_constant = 0.005;
-  const ScanLineSmoother smoother(options);
+  ScanLineSmoother smoother(options);
   const Rigid2 pose(3.0, 2.0, 0.0);
   LaserScan scan = world.Scan(pose, 0.0);
   const std::vector<float> exact = scan.ranges;
@@ -99,7 +99,7 @@ TEST_CASE("line smoothing skips beams it is told to skip, and bad input", "[slam
   for (size_t i = 100; i < 300; ++i) skip[i] = 1;
   scan.ranges[5] = std::numeric_limits<float>::quiet_NaN();
   std::vector<float> smoothed;
-  const ScanLineSmoother smoother(ConstantNoiseOptions());
+  ScanLineSmoother smoother(ConstantNoiseOptions());
   CHECK(smoother.Smooth(scan, skip, &smoothed).smoothed_beams > 100);
   for (size_t i = 100; i < 300; ++i) CHECK(smoothed[i] == raw[i]);
   CHECK(std::isnan(smoothed[5]));
