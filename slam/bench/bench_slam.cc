@@ -154,10 +154,10 @@ Result RunCase(const Case& c, const SlamOptions& slam_options, double min_second
       if (verbose &&
           (truth.size() % 20 == 0 || (s.time_s > verbose_from && s.time_s < verbose_to))) {
         const Rigid2 aligned = truth.front() * estimate.back();
-        std::fprintf(stderr, "%7.1f s true (%.2f %.2f %.2f) error %.3f m %.4f rad\n", s.time_s,
-                     last_truth.x(), last_truth.y(), last_truth.angle(),
-                     (aligned.translation() - last_truth.translation()).norm(),
-                     NormalizeAngle(aligned.angle() - last_truth.angle()));
+        const Eigen::Vector2d error = aligned.translation() - last_truth.translation();
+        std::fprintf(stderr, "%7.1f s true (%.2f %.2f %.2f) error %.3f m (%+.3f %+.3f) %.4f rad\n",
+                     s.time_s, last_truth.x(), last_truth.y(), last_truth.angle(), error.norm(),
+                     error.x(), error.y(), NormalizeAngle(aligned.angle() - last_truth.angle()));
       }
     }
   }
@@ -184,10 +184,14 @@ Result RunCase(const Case& c, const SlamOptions& slam_options, double min_second
       const Eigen::Vector3d stddev = c.information.inverse().diagonal().cwiseSqrt();
       std::fprintf(stderr,
                    "%s %d -> %d: error %.4f %.4f m %.5f rad, stddev %.4f %.4f m %.5f rad, "
-                   "weight %.2f\n",
+                   "weight %.2f dist %.2f dang %.3f maha %.2f\n",
                    c.robust ? "loop" : "sequential", c.from, c.to, error.x(), error.y(),
                    error.angle(), stddev.x(), stddev.y(), stddev.z(),
-                   slam.pose_graph().RobustWeight(c));
+                   slam.pose_graph().RobustWeight(c), true_relative.translation().norm(),
+                   std::abs(true_relative.angle()),
+                   std::sqrt(Eigen::Vector3d(error.x(), error.y(), error.angle())
+                                 .dot(c.information *
+                                      Eigen::Vector3d(error.x(), error.y(), error.angle()))));
     }
   }
   r.loop_searches = slam.counters().loop_searches;
