@@ -7,11 +7,11 @@
 #include <cmath>
 #include <deque>
 #include <iostream>
+#include <map>
 #include <mrslam/laser_scan_t.hpp>
 #include <mrslam/occupancy_grid_t.hpp>
 #include <mrslam/odometry_t.hpp>
 #include <mrslam/pose2d_cov_t.hpp>
-#include <set>
 #include <string>
 
 #include "common/errors.h"
@@ -44,38 +44,36 @@ double ReadPositive(const YAML::Node& node, const std::string& key, const std::s
 }
 
 // The scenario's optional `slam:` section: resolution, map_period, update_distance,
-// update_angle, loop_closure and line_smoothing (true/false). Unknown keys are errors
-// (likely typos).
+// update_angle (positive numbers), loop_closure and line_smoothing (true/false). Unknown
+// keys are errors (likely typos).
 void ApplyScenarioSection(const sim::Scenario& scenario, SlamOptions* options,
                           double* map_period_s) {
   const YAML::Node& section = scenario.slam;
   if (!section || section.IsNull()) return;
   if (!section.IsMap()) throw InputError(scenario.path + ": key 'slam': expected a mapping");
-  static const std::set<std::string> known = {"resolution",   "map_period",   "update_distance",
-                                              "update_angle", "loop_closure", "line_smoothing"};
+  const std::map<std::string, double*> numbers = {
+      {"resolution", &options->map.resolution},
+      {"map_period", map_period_s},
+      {"update_distance", &options->map_update_distance},
+      {"update_angle", &options->map_update_angle}};
+  const std::map<std::string, bool*> switches = {
+      {"loop_closure", &options->loop_closure.enabled},
+      {"line_smoothing", &options->line_smoother.enabled}};
   for (const auto& entry : section) {
     const std::string key = entry.first.as<std::string>();
-    if (!known.count(key)) {
+    if (const auto number = numbers.find(key); number != numbers.end()) {
+      *number->second = ReadPositive(entry.second, key, scenario.path);
+    } else if (const auto flag = switches.find(key); flag != switches.end()) {
+      try {
+        *flag->second = entry.second.as<bool>();
+      } catch (const YAML::Exception&) {
+        throw InputError(scenario.path + ": key 'slam." + key + "': expected true or false");
+      }
+    } else {
       throw InputError(scenario.path + ": key 'slam." + key +
                        "': unknown (expected resolution, map_period, update_distance, "
                        "update_angle, loop_closure or line_smoothing)");
     }
-    if (key == "loop_closure" || key == "line_smoothing") {
-      bool value = false;
-      try {
-        value = entry.second.as<bool>();
-      } catch (const YAML::Exception&) {
-        throw InputError(scenario.path + ": key 'slam." + key + "': expected true or false");
-      }
-      if (key == "loop_closure") options->loop_closure.enabled = value;
-      if (key == "line_smoothing") options->line_smoother.enabled = value;
-      continue;
-    }
-    const double value = ReadPositive(entry.second, key, scenario.path);
-    if (key == "resolution") options->map.resolution = value;
-    if (key == "map_period") *map_period_s = value;
-    if (key == "update_distance") options->map_update_distance = value;
-    if (key == "update_angle") options->map_update_angle = value;
   }
 }
 

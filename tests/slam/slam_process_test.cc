@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <lcm/lcm-cpp.hpp>
 #include <mrslam/occupancy_grid_t.hpp>
 #include <mrslam/pose2d_cov_t.hpp>
@@ -126,6 +128,47 @@ TEST_CASE("sim and slam over LCM: the published map matches the floor plan", "[s
   CHECK(occupied > 200);
   CHECK(free_cells > 2000);
   CHECK(static_cast<double>(near_wall) >= 0.9 * occupied);
+}
+
+// Each malformed `slam:` section ends mrslam-slam with exit code 2 (before any LCM) and a
+// message that names the file and the key.
+TEST_CASE("mrslam-slam rejects a malformed slam section, naming the file and key",
+          "[slam][process]") {
+  struct BadSection {
+    std::string yaml, key;
+  };
+  const std::vector<BadSection> cases = {
+      {"slam: {resolutoin: 0.05}", "slam.resolutoin"},
+      {"slam: {resolution: -0.05}", "slam.resolution"},
+      {"slam: {update_angle: wide}", "slam.update_angle"},
+      {"slam: {loop_closure: maybe}", "slam.loop_closure"},
+      {"slam: {line_smoothing: [true]}", "slam.line_smoothing"},
+      {"slam: [resolution, 0.05]", "'slam'"},
+  };
+  const std::string bin = std::string(MRSLAM_BINARY_DIR) + "/bin/";
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const std::string path =
+        std::string(MRSLAM_BINARY_DIR) + "/slam_bad_section_" + std::to_string(i) + ".yaml";
+    {
+      std::ofstream file(path);
+      file << "name: bad\nfloor_plan: {image: " << MRSLAM_SOURCE_DIR
+           << "/scenarios/small.png, resolution: 0.05}\nrobots:\n  - {name: Jade, pose: [1.0, "
+              "1.0, 0.0]}\n"
+           << cases[i].yaml << "\n";
+    }
+    const std::string log = path + ".log";
+    const pid_t slam = Spawn({bin + "mrslam-slam", "--robot", "Jade", path}, log);
+    int status = 0;
+    waitpid(slam, &status, 0);
+    std::ifstream in(log);
+    const std::string message((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
+    INFO(cases[i].yaml << " -> " << message);
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 2);
+    CHECK(message.find(path) != std::string::npos);
+    CHECK(message.find(cases[i].key) != std::string::npos);
+  }
 }
 
 }  // namespace
