@@ -44,6 +44,7 @@ struct Result {
   int64_t loop_searches = 0, loop_closures = 0, map_rebuilds = 0;
   int64_t local_matches = 0, local_constraints = 0;
   int collisions = 0;
+  Eigen::Vector3d odometry_bias = Eigen::Vector3d::Zero();  // the run's (x, y, angle) fractions
 };
 
 // This thread's CPU time in ms: per-scan cost on one core, immune to the preemption that a
@@ -168,6 +169,7 @@ Result RunCase(const Case& c, const SlamOptions& slam_options, double min_second
   r.duration_s = world.time_s();
   r.route_length_m = world.stats(0).distance_travelled;
   r.collisions = world.stats(0).collisions;
+  r.odometry_bias = world.OdometryBias(0);
   r.scans = slam.counters().scans;
   r.map_updates = slam.counters().map_updates;
   r.degenerate = slam.counters().degenerate;
@@ -412,31 +414,33 @@ int Main(int argc, char** argv) {
       for (const uint64_t seed : seeds) {
         const Result r = RunCase(c, options, seconds, seed, noise, verbose);
         all.push_back(r);
-        results.push_back({{"scenario", r.scenario},
-                           {"seed", r.seed},
-                           {"ate_rmse_m", r.ate_rmse},
-                           {"ate_max_m", r.ate_max},
-                           {"rpe_1m_m", r.rpe_1m},
-                           {"reconstruction_error_cm", r.reconstruction_cm},
-                           {"occupied_within_2_cells", r.occupied_within_2_cells},
-                           {"scan_ms_median", r.scan_ms_median},
-                           {"scan_ms_p99", r.scan_ms_p99},
-                           {"duration_s", r.duration_s},
-                           {"distance_m", r.route_length_m},
-                           {"scans", r.scans},
-                           {"map_updates", r.map_updates},
-                           {"degenerate_scans", r.degenerate},
-                           {"rejected_matches", r.rejected},
-                           {"final_ate_rmse_m", r.final_ate_rmse},
-                           {"loop_searches", r.loop_searches},
-                           {"loop_closures", r.loop_closures},
-                           {"map_rebuilds", r.map_rebuilds},
-                           {"local_matches", r.local_matches},
-                           {"local_constraints", r.local_constraints},
-                           {"loop_search_ms_total", r.search_ms_total},
-                           {"rebuild_ms_total", r.rebuild_ms_total},
-                           {"rebuild_ms_max", r.rebuild_ms_max},
-                           {"collisions", r.collisions}});
+        results.push_back(
+            {{"scenario", r.scenario},
+             {"seed", r.seed},
+             {"ate_rmse_m", r.ate_rmse},
+             {"ate_max_m", r.ate_max},
+             {"rpe_1m_m", r.rpe_1m},
+             {"reconstruction_error_cm", r.reconstruction_cm},
+             {"occupied_within_2_cells", r.occupied_within_2_cells},
+             {"scan_ms_median", r.scan_ms_median},
+             {"scan_ms_p99", r.scan_ms_p99},
+             {"duration_s", r.duration_s},
+             {"distance_m", r.route_length_m},
+             {"scans", r.scans},
+             {"map_updates", r.map_updates},
+             {"degenerate_scans", r.degenerate},
+             {"rejected_matches", r.rejected},
+             {"odometry_bias", {r.odometry_bias.x(), r.odometry_bias.y(), r.odometry_bias.z()}},
+             {"final_ate_rmse_m", r.final_ate_rmse},
+             {"loop_searches", r.loop_searches},
+             {"loop_closures", r.loop_closures},
+             {"map_rebuilds", r.map_rebuilds},
+             {"local_matches", r.local_matches},
+             {"local_constraints", r.local_constraints},
+             {"loop_search_ms_total", r.search_ms_total},
+             {"rebuild_ms_total", r.rebuild_ms_total},
+             {"rebuild_ms_max", r.rebuild_ms_max},
+             {"collisions", r.collisions}});
         if (!json) {
           std::printf(
               "%-15s seed %2lu %5.0f s %6.1f m | ATE rmse %.3f m max %.3f m | RPE(1 m) %.3f m | "
