@@ -70,9 +70,12 @@ void ApplyScenarioSection(const sim::Scenario& scenario, SlamOptions* options,
         throw InputError(scenario.path + ": key 'slam." + key + "': expected true or false");
       }
     } else {
-      throw InputError(scenario.path + ": key 'slam." + key +
-                       "': unknown (expected resolution, map_period, update_distance, "
-                       "update_angle, loop_closure or line_smoothing)");
+      std::string expected;
+      for (const auto& [name, value] : numbers) expected += name + ", ";
+      for (const auto& [name, value] : switches) expected += name + ", ";
+      expected.resize(expected.size() - 2);
+      throw InputError(scenario.path + ": key 'slam." + key + "': unknown (expected one of " +
+                       expected + ")");
     }
   }
 }

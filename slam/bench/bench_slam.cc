@@ -184,16 +184,14 @@ Result RunCase(const Case& c, const SlamOptions& slam_options, double min_second
       const Rigid2 true_relative = node_truth[c.from].inverse() * node_truth[c.to];
       const Rigid2 error = true_relative.inverse() * c.relative;
       const Eigen::Vector3d stddev = c.information.inverse().diagonal().cwiseSqrt();
+      const Eigen::Vector3d e(error.x(), error.y(), error.angle());
       std::fprintf(stderr,
                    "%s %d -> %d: error %.4f %.4f m %.5f rad, stddev %.4f %.4f m %.5f rad, "
                    "weight %.2f dist %.2f dang %.3f maha %.2f\n",
                    c.robust ? "loop" : "sequential", c.from, c.to, error.x(), error.y(),
                    error.angle(), stddev.x(), stddev.y(), stddev.z(),
                    slam.pose_graph().RobustWeight(c), true_relative.translation().norm(),
-                   std::abs(true_relative.angle()),
-                   std::sqrt(Eigen::Vector3d(error.x(), error.y(), error.angle())
-                                 .dot(c.information *
-                                      Eigen::Vector3d(error.x(), error.y(), error.angle()))));
+                   std::abs(true_relative.angle()), std::sqrt(e.dot(c.information * e)));
     }
   }
   r.loop_searches = slam.counters().loop_searches;
