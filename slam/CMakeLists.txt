@@ -1,5 +1,6 @@
 # slam: per-robot scan-matching SLAM (library without LCM), its process and benchmark.
 add_library(mrslam_slam
+  line_landmarks.cc
   log_odds_grid.cc
   loop_closure.cc
   multi_resolution_map.cc

@@ -35,6 +35,25 @@ Linearisation Linearise(const Rigid2& from, const Rigid2& to, const Rigid2& rela
   return l;
 }
 
+// The error (predicted - observed) of a line observation and its Jacobians with respect to
+// (x, y, theta) of the node and (phi, c) of the line.
+struct LineLinearisation {
+  Eigen::Vector2d error;
+  Eigen::Matrix<double, 2, 3> d_pose;
+  Eigen::Matrix2d d_line;
+};
+
+LineLinearisation LineariseLine(const Rigid2& pose, const GraphLine& line,
+                                const LineObservation& observation) {
+  const double c = std::cos(line.phi), s = std::sin(line.phi);
+  LineLinearisation l;
+  l.error.x() = NormalizeAngle(line.phi - pose.angle() - observation.phi);
+  l.error.y() = line.c - c * pose.x() - s * pose.y() - observation.c;
+  l.d_pose << 0.0, 0.0, -1.0, -c, -s, 0.0;
+  l.d_line << 1.0, 0.0, s * pose.x() - c * pose.y(), 1.0;
+  return l;
+}
+
 double CauchyWeight(double squared, double scale) {
   return 1.0 / (1.0 + squared / (scale * scale));
 }
@@ -54,6 +73,19 @@ void PoseGraph::AddConstraint(const PoseConstraint& constraint) {
   constraints_.push_back(constraint);
 }
 
+int PoseGraph::AddLine(const GraphLine& initial_line) {
+  lines_.push_back(initial_line);
+  return num_lines() - 1;
+}
+
+void PoseGraph::AddLineObservation(const LineObservation& observation) {
+  if (observation.node < 0 || observation.node >= num_nodes() || observation.line < 0 ||
+      observation.line >= num_lines()) {
+    throw std::invalid_argument("PoseGraph::AddLineObservation: bad node or line index");
+  }
+  line_observations_.push_back(observation);
+}
+
 double PoseGraph::RobustWeight(const PoseConstraint& constraint) const {
   if (!constraint.robust) return 1.0;
   const Eigen::Vector3d e =
@@ -69,6 +101,11 @@ double PoseGraph::Cost() const {
     const double k2 = options_.robust_scale * options_.robust_scale;
     cost += c.robust ? 0.5 * k2 * std::log1p(squared / k2) : 0.5 * squared;
   }
+  const double k2 = options_.robust_scale * options_.robust_scale;
+  for (const LineObservation& o : line_observations_) {
+    const Eigen::Vector2d e = LineariseLine(poses_[o.node], lines_[o.line], o).error;
+    cost += 0.5 * k2 * std::log1p(std::max(0.0, e.dot(o.information * e)) / k2);
+  }
   return cost;
 }
 
@@ -76,12 +113,15 @@ PoseGraphSummary PoseGraph::Optimize() {
   PoseGraphSummary summary;
   summary.initial_cost = summary.final_cost = Cost();
   const int n = num_nodes() - 1;  // node 0 is fixed and has no variables
-  if (n <= 0 || constraints_.empty()) return summary;
+  if (n <= 0 || (constraints_.empty() && line_observations_.empty())) return summary;
+  // Variables: (x, y, theta) of nodes 1.., then (phi, c) of each line.
+  const int line_base = 3 * n;
+  const int size = line_base + 2 * num_lines();
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   std::vector<Eigen::Triplet<double>> triplets;
   for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
     triplets.clear();
-    Eigen::VectorXd gradient = Eigen::VectorXd::Zero(3 * n);
+    Eigen::VectorXd gradient = Eigen::VectorXd::Zero(size);
     for (const PoseConstraint& c : constraints_) {
       const Linearisation l = Linearise(poses_[c.from], poses_[c.to], c.relative);
       double weight = 1.0;
@@ -106,9 +146,38 @@ PoseGraphSummary PoseGraph::Optimize() {
         }
       }
     }
+    for (const LineObservation& o : line_observations_) {
+      const LineLinearisation l = LineariseLine(poses_[o.node], lines_[o.line], o);
+      const double weight =
+          CauchyWeight(std::max(0.0, l.error.dot(o.information * l.error)), options_.robust_scale);
+      const Eigen::Matrix2d information = weight * o.information;
+      const int pose_index = 3 * (o.node - 1), line_index = line_base + 2 * o.line;
+      const Eigen::Matrix<double, 3, 2> pose_t_information = l.d_pose.transpose() * information;
+      const Eigen::Matrix2d line_t_information = l.d_line.transpose() * information;
+      gradient.segment<2>(line_index) += line_t_information * l.error;
+      const Eigen::Matrix2d line_line = line_t_information * l.d_line;
+      for (int r = 0; r < 2; ++r) {
+        for (int col = 0; col < 2; ++col) {
+          triplets.emplace_back(line_index + r, line_index + col, line_line(r, col));
+        }
+      }
+      if (o.node == 0) continue;
+      gradient.segment<3>(pose_index) += pose_t_information * l.error;
+      const Eigen::Matrix3d pose_pose = pose_t_information * l.d_pose;
+      const Eigen::Matrix<double, 3, 2> pose_line = pose_t_information * l.d_line;
+      for (int r = 0; r < 3; ++r) {
+        for (int col = 0; col < 3; ++col) {
+          triplets.emplace_back(pose_index + r, pose_index + col, pose_pose(r, col));
+        }
+        for (int col = 0; col < 2; ++col) {
+          triplets.emplace_back(pose_index + r, line_index + col, pose_line(r, col));
+          triplets.emplace_back(line_index + col, pose_index + r, pose_line(r, col));
+        }
+      }
+    }
     // A tiny damping keeps a node that no constraint reaches solvable.
-    for (int i = 0; i < 3 * n; ++i) triplets.emplace_back(i, i, 1e-9);
-    Eigen::SparseMatrix<double> hessian(3 * n, 3 * n);
+    for (int i = 0; i < size; ++i) triplets.emplace_back(i, i, 1e-9);
+    Eigen::SparseMatrix<double> hessian(size, size);
     hessian.setFromTriplets(triplets.begin(), triplets.end());
     if (iteration == 0) solver.analyzePattern(hessian);
     solver.factorize(hessian);
@@ -122,6 +191,11 @@ PoseGraphSummary PoseGraph::Optimize() {
       pose = Rigid2(pose.translation() + s.head<2>(), pose.angle() + s.z());
       max_translation = std::max(max_translation, s.head<2>().norm());
       max_angle = std::max(max_angle, std::abs(s.z()));
+    }
+    for (int k = 0; k < num_lines(); ++k) {
+      const Eigen::Vector2d s = step.segment<2>(line_base + 2 * k);
+      lines_[k].phi = NormalizeAngle(lines_[k].phi + s.x());
+      lines_[k].c += s.y();
     }
     summary.iterations = iteration + 1;
     if (max_translation < options_.min_translation_step && max_angle < options_.min_angle_step) {

@@ -33,6 +33,22 @@ struct PoseConstraint {
   bool robust = false;  // Cauchy loss (loop closures); sequential constraints are trusted
 };
 
+// A wall's line in the map frame: n . p = c with n = (cos phi, sin phi), pointing from the
+// side its observers see it from towards the wall.
+struct GraphLine {
+  double phi = 0.0;
+  double c = 0.0;
+};
+
+// Node `node` saw line `line` as (phi, c) in its own frame, with that fit's information.
+struct LineObservation {
+  int node = 0;
+  int line = 0;
+  double phi = 0.0;
+  double c = 0.0;
+  Eigen::Matrix2d information = Eigen::Matrix2d::Identity();
+};
+
 struct PoseGraphSummary {
   int iterations = 0;
   double initial_cost = 0.0;  // 0.5 * sum of (robustified) squared whitened residuals
@@ -53,6 +69,13 @@ class PoseGraph {
   const std::vector<Rigid2>& poses() const { return poses_; }
   const Rigid2& pose(int node) const { return poses_[node]; }
   const std::vector<PoseConstraint>& constraints() const { return constraints_; }
+  // Line landmarks: optimised with the poses; every observation is robust (Cauchy).
+  int AddLine(const GraphLine& initial_line);
+  // Throws std::invalid_argument for an unknown node or line.
+  void AddLineObservation(const LineObservation& observation);
+  int num_lines() const { return static_cast<int>(lines_.size()); }
+  const GraphLine& line(int index) const { return lines_[index]; }
+  const std::vector<LineObservation>& line_observations() const { return line_observations_; }
   // The weight the robust loss gives a constraint at the current poses (1 when not robust).
   double RobustWeight(const PoseConstraint& constraint) const;
 
@@ -64,6 +87,8 @@ class PoseGraph {
   PoseGraphOptions options_;
   std::vector<Rigid2> poses_;
   std::vector<PoseConstraint> constraints_;
+  std::vector<GraphLine> lines_;
+  std::vector<LineObservation> line_observations_;
 };
 
 }  // namespace slam

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <utility>
 
+#include "common/rigid2.h"
+
 namespace mrslam {
 namespace slam {
 namespace {
@@ -17,8 +19,9 @@ struct LineFit {
   double c = 0.0;
   double max_z = 0.0;  // largest |normalised range residual|
   int max_z_index = -1;
-  double chi2 = 0.0;  // mean squared normalised residual
-  int used = 0;       // beams not grazing the line
+  double chi2 = 0.0;                                      // mean squared normalised residual
+  int used = 0;                                           // beams not grazing the line
+  Eigen::Matrix2d information = Eigen::Matrix2d::Zero();  // over (phi, c), at the last step
   // The window of consecutive beams whose summed normalised residual, over sqrt(window
   // length), is largest.
   double max_window = 0.0;
@@ -75,6 +78,7 @@ LineFit FitLine(const std::vector<Beam>& beams, int first, int last,
       ++used;
     }
     if (used < 2 || std::abs(h.determinant()) < 1e-12) return fit;
+    fit.information = h;
     const Eigen::Vector2d step = h.inverse() * g;
     phi += step.x();
     c += step.y();
@@ -150,6 +154,7 @@ ScanLineSmootherStats ScanLineSmoother::Smooth(const LaserScan& scan, const std:
   const ScanLineSmootherOptions& o = options_;
   ScanLineSmootherStats stats;
   *ranges = scan.ranges;
+  segments_.clear();
   const int n = static_cast<int>(scan.ranges.size());
   if (!o.enabled || (!skip.empty() && static_cast<int>(skip.size()) != n)) return stats;
 
@@ -224,6 +229,14 @@ ScanLineSmootherStats ScanLineSmoother::Smooth(const LaserScan& scan, const std:
       continue;
     }
     ++stats.segments;
+    LineSegment segment;
+    segment.phi = NormalizeAngle(fit.phi);
+    segment.c = fit.c;
+    segment.information = fit.information;
+    segment.first = Eigen::Vector2d(beams[first].x, beams[first].y);
+    segment.last = Eigen::Vector2d(beams[last].x, beams[last].y);
+    segment.points = last - first + 1;
+    segments_.push_back(segment);
     // The returns at either end may belong to the next wall round a corner.
     for (int i = first + o.end_guard; i <= last - o.end_guard; ++i) {
       const double cosine = std::cos(fit.phi - beams[i].angle);

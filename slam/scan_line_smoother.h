@@ -1,6 +1,7 @@
 #ifndef MRSLAM_SLAM_SCAN_LINE_SMOOTHER_H_
 #define MRSLAM_SLAM_SCAN_LINE_SMOOTHER_H_
 
+#include <Eigen/Core>
 #include <utility>
 #include <vector>
 
@@ -38,6 +39,17 @@ struct ScanLineSmootherOptions {
   int fit_iterations = 4;
 };
 
+// A wall's line as one scan saw it: the returns of the piece meet n . p = c, with
+// n = (cos phi, sin phi) pointing from the sensor to the wall (c > 0), in the scan's frame.
+struct LineSegment {
+  double phi = 0.0;
+  double c = 0.0;
+  Eigen::Matrix2d information = Eigen::Matrix2d::Zero();  // over (phi, c), from the range noise
+  Eigen::Vector2d first = Eigen::Vector2d::Zero();        // the piece's end returns
+  Eigen::Vector2d last = Eigen::Vector2d::Zero();
+  int points = 0;
+};
+
 struct ScanLineSmootherStats {
   int segments = 0;        // lines found and used
   int smoothed_beams = 0;  // beams whose range was replaced by the line's
@@ -65,6 +77,8 @@ class ScanLineSmoother {
                                std::vector<float>* ranges);
 
   const ScanLineSmootherOptions& options() const { return options_; }
+  // The lines the last Smooth() used, with their end returns.
+  const std::vector<LineSegment>& segments() const { return segments_; }
 
   // One usable return as the line fits see it (weight = 1 / sigma^2, x and y in the scan's
   // frame). Public only so that the fitting functions in the .cc can name it.
@@ -79,6 +93,7 @@ class ScanLineSmoother {
   std::vector<int> index_;                    // each of beams_' beam in the scan
   std::vector<std::pair<int, int>> pending_;  // runs [first, last] into beams_, to fit
   std::vector<double> prefix_sums_;           // FitLine's scratch
+  std::vector<LineSegment> segments_;
 };
 
 }  // namespace slam

@@ -50,6 +50,7 @@ SlamProcessor::SlamProcessor(const SlamOptions& options)
       graph_(options.pose_graph),
       scan_to_scan_(options.local_constraints.matcher),
       line_smoother_(options.line_smoother),
+      line_landmarks_(options.line_landmarks),
       translation_scale_{options.calibration_prior_m * options.calibration_prior_m,
                          options.calibration_prior_m * options.calibration_prior_m,
                          options.calibration_max_scale},
@@ -211,6 +212,7 @@ void SlamProcessor::AddNode(const Rigid2& pose) {
   if (node == 0) {
     graph_.AddNode(pose);
     map_node_poses_.push_back(pose);
+    ObserveLines(node);
     return;
   }
   PoseConstraint sequential;
@@ -228,9 +230,18 @@ void SlamProcessor::AddNode(const Rigid2& pose) {
   sequential.information =
       Eigen::Vector3d(1.0 / (t * t), 1.0 / (t * t), 1.0 / (a * a)).asDiagonal();
   graph_.AddConstraint(sequential);
+  const bool lines = ObserveLines(node);
   const bool local = options_.local_constraints.enabled && AddLocalConstraints(node);
   const bool closed = node % options_.loop_closure.every_n_nodes == 0 && TryLoopClosure(node);
-  if (local || closed) OptimizeAndRebuild();
+  if (local || closed || lines) OptimizeAndRebuild();
+}
+
+bool SlamProcessor::ObserveLines(int node) {
+  if (!options_.line_landmarks.enabled || !options_.line_smoother.enabled) return false;
+  const int continued = line_landmarks_.Observe(node, line_smoother_.segments(), &graph_);
+  counters_.line_observations = static_cast<int64_t>(graph_.line_observations().size());
+  counters_.lines = graph_.num_lines();
+  return continued > 0;
 }
 
 bool SlamProcessor::AddLocalConstraints(int node) {

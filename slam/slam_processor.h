@@ -9,6 +9,7 @@
 #include "common/beam_directions.h"
 #include "common/occupancy_grid.h"
 #include "common/rigid2.h"
+#include "slam/line_landmarks.h"
 #include "slam/loop_closure.h"
 #include "slam/multi_resolution_map.h"
 #include "slam/pose_graph.h"
@@ -121,6 +122,8 @@ struct SlamOptions {
   // current pose follows the newest node's correction. Node 0 stays the map origin.
   LoopClosureOptions loop_closure;
   LocalConstraintOptions local_constraints;
+  // Wall landmarks from the line smoother's pieces (needs line_smoother.enabled).
+  LineLandmarkOptions line_landmarks;
   PoseGraphOptions pose_graph;
   // Standard deviations of a sequential constraint over the front end's motion between two
   // nodes: translation constant + fraction * distance, rotation constant + fraction * angle
@@ -164,6 +167,8 @@ struct SlamCounters {
   int64_t map_rebuilds = 0;       // maps rebuilt after an optimisation moved nodes
   int64_t local_matches = 0;      // scan-to-scan matches tried against nearby older nodes
   int64_t local_constraints = 0;  // accepted ones (constraints added)
+  int64_t line_observations = 0;  // wall pieces observed by nodes
+  int64_t lines = 0;              // wall landmarks in the graph
 };
 
 enum class ScanOutcome {
@@ -207,6 +212,9 @@ class SlamProcessor {
                    const std::vector<Eigen::Vector2d>& no_returns, const Rigid2& pose,
                    MultiResolutionMap* map);
   void AddNode(const Rigid2& pose);
+  // The current scan's wall pieces as observations of node `node`; returns true when one
+  // continued an existing wall.
+  bool ObserveLines(int node);
   // Returns true when a closure was added.
   bool TryLoopClosure(int node);
   // Returns true when at least one local constraint was added.
@@ -244,6 +252,7 @@ class SlamProcessor {
   std::vector<NodeScan> node_scans_;
   ScanToScanMatcher scan_to_scan_;
   ScanLineSmoother line_smoother_;
+  LineLandmarkAssociator line_landmarks_;
   std::vector<PreparedScan> prepared_scans_;  // per node, for local constraints
   int last_rebuild_node_ = 0;
   std::vector<Rigid2> map_node_poses_;  // where each node's scan is in map_

@@ -44,7 +44,8 @@ double ReadPositive(const YAML::Node& node, const std::string& key, const std::s
 }
 
 // The scenario's optional `slam:` section: resolution, map_period, update_distance,
-// update_angle (positive numbers), loop_closure and line_smoothing (true/false). Unknown
+// update_angle (positive numbers), loop_closure, line_smoothing and wall_landmarks
+// (true/false). Unknown
 // keys are errors (likely typos).
 void ApplyScenarioSection(const sim::Scenario& scenario, SlamOptions* options,
                           double* map_period_s) {
@@ -58,7 +59,8 @@ void ApplyScenarioSection(const sim::Scenario& scenario, SlamOptions* options,
       {"update_angle", &options->map_update_angle}};
   const std::map<std::string, bool*> switches = {
       {"loop_closure", &options->loop_closure.enabled},
-      {"line_smoothing", &options->line_smoother.enabled}};
+      {"line_smoothing", &options->line_smoother.enabled},
+      {"wall_landmarks", &options->line_landmarks.enabled}};
   for (const auto& entry : section) {
     const std::string key = entry.first.as<std::string>();
     if (const auto number = numbers.find(key); number != numbers.end()) {

@@ -42,7 +42,7 @@ struct Result {
   double search_ms_total = 0, rebuild_ms_total = 0, rebuild_ms_max = 0;
   int64_t scans = 0, map_updates = 0, degenerate = 0, rejected = 0;
   int64_t loop_searches = 0, loop_closures = 0, map_rebuilds = 0;
-  int64_t local_matches = 0, local_constraints = 0;
+  int64_t local_matches = 0, local_constraints = 0, lines = 0, line_observations = 0;
   int collisions = 0;
   Eigen::Vector3d odometry_bias = Eigen::Vector3d::Zero();  // the run's (x, y, angle) fractions
 };
@@ -199,6 +199,8 @@ Result RunCase(const Case& c, const SlamOptions& slam_options, double min_second
   r.map_rebuilds = slam.counters().map_rebuilds;
   r.local_matches = slam.counters().local_matches;
   r.local_constraints = slam.counters().local_constraints;
+  r.lines = slam.counters().lines;
+  r.line_observations = slam.counters().line_observations;
   r.search_ms_total = search_ms;
   r.rebuild_ms_total = rebuild_ms;
   r.rebuild_ms_max = rebuild_ms_max;
@@ -360,6 +362,13 @@ int Main(int argc, char** argv) {
   app.add_option("--local-max", options.local_constraints.max_per_node, "per node");
   app.add_option("--local-gap", options.local_constraints.min_node_gap, "nodes");
   app.add_option("--local-info-scale", options.local_constraints.information_scale, "");
+  app.add_option("--lines", options.line_landmarks.enabled, "wall landmarks 0/1");
+  app.add_option("--lines-min-length", options.line_landmarks.min_length, "m");
+  app.add_option("--lines-min-points", options.line_landmarks.min_points, "");
+  app.add_option("--lines-max-angle", options.line_landmarks.max_angle, "rad");
+  app.add_option("--lines-max-offset", options.line_landmarks.max_offset, "m");
+  app.add_option("--lines-max-gap", options.line_landmarks.max_gap, "m");
+  app.add_option("--lines-info-scale", options.line_landmarks.information_scale, "");
   app.add_option("--local-fit-lines", options.local_constraints.matcher.fit_returns_to_lines,
                  "0/1");
   app.add_option("--local-min-overlap", options.local_constraints.matcher.min_overlap, "");
@@ -435,6 +444,8 @@ int Main(int argc, char** argv) {
              {"map_rebuilds", r.map_rebuilds},
              {"local_matches", r.local_matches},
              {"local_constraints", r.local_constraints},
+             {"wall_landmarks", r.lines},
+             {"wall_observations", r.line_observations},
              {"loop_search_ms_total", r.search_ms_total},
              {"rebuild_ms_total", r.rebuild_ms_total},
              {"rebuild_ms_max", r.rebuild_ms_max},
@@ -445,7 +456,7 @@ int Main(int argc, char** argv) {
               "recon %.2f cm (%.1f%% within 2 cells) | scan median %.3f ms p99 %.3f ms | "
               "%ld scans, %ld updates, %ld degenerate, %ld rejected, %d collisions | final ATE "
               "%.3f m | loop: %ld searches (%.0f ms), %ld closures, %ld rebuilds (%.0f ms, max "
-              "%.1f ms) | local: %ld / %ld\n",
+              "%.1f ms) | local: %ld / %ld | walls: %ld seen %ld times\n",
               r.scenario.c_str(), static_cast<unsigned long>(r.seed), r.duration_s,
               r.route_length_m, r.ate_rmse, r.ate_max, r.rpe_1m, r.reconstruction_cm,
               100.0 * r.occupied_within_2_cells, r.scan_ms_median, r.scan_ms_p99,
@@ -454,7 +465,8 @@ int Main(int argc, char** argv) {
               r.final_ate_rmse, static_cast<long>(r.loop_searches), r.search_ms_total,
               static_cast<long>(r.loop_closures), static_cast<long>(r.map_rebuilds),
               r.rebuild_ms_total, r.rebuild_ms_max, static_cast<long>(r.local_constraints),
-              static_cast<long>(r.local_matches));
+              static_cast<long>(r.local_matches), static_cast<long>(r.lines),
+              static_cast<long>(r.line_observations));
           std::fflush(stdout);
         }
       }

@@ -1,0 +1,55 @@
+#ifndef MRSLAM_SLAM_LINE_LANDMARKS_H_
+#define MRSLAM_SLAM_LINE_LANDMARKS_H_
+
+#include <vector>
+
+#include "common/rigid2.h"
+#include "slam/pose_graph.h"
+#include "slam/scan_line_smoother.h"
+
+namespace mrslam {
+namespace slam {
+
+struct LineLandmarkOptions {
+  bool enabled = false;
+  // Shorter pieces, or pieces of fewer returns, are not observed: their lines turn easily.
+  double min_length = 1.0;  // m
+  int min_points = 30;
+  // A piece continues a landmark when its line is within max_angle of the landmark's, its
+  // middle within max_offset of the landmark's line, and it reaches within max_gap of the
+  // landmark's extent along the line (a doorway apart). Otherwise it starts a new one.
+  double max_angle = 0.05;   // rad
+  double max_offset = 0.08;  // m
+  double max_gap = 0.5;      // m
+  // The fit's information (from the laser's range noise) times this.
+  double information_scale = 1.0;
+};
+
+// Wall landmarks for the pose graph: each straight wall's line is estimated once, from every
+// node whose scan saw it, so that a node's heading is tied to the wall itself rather than
+// to the noise of each other scan of it. Associates each node's line pieces with the
+// graph's lines, adding a line for each piece that continues none.
+class LineLandmarkAssociator {
+ public:
+  explicit LineLandmarkAssociator(const LineLandmarkOptions& options = LineLandmarkOptions())
+      : options_(options) {}
+
+  // The node's pieces, seen from its current pose in the graph, become observations of the
+  // graph's lines. Returns how many continued an existing line (and so constrain the node).
+  int Observe(int node, const std::vector<LineSegment>& segments, PoseGraph* graph);
+
+  const LineLandmarkOptions& options() const { return options_; }
+
+ private:
+  struct Extent {
+    double low, high;  // along the line's direction (-sin phi, cos phi)
+  };
+
+  LineLandmarkOptions options_;
+  std::vector<Extent> extents_;  // per graph line
+};
+
+}  // namespace slam
+}  // namespace mrslam
+
+#endif  // MRSLAM_SLAM_LINE_LANDMARKS_H_
