@@ -1,6 +1,7 @@
 #include "slam/line_landmarks.h"
 
 #include <algorithm>
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
 
@@ -59,6 +60,13 @@ int LineLandmarkAssociator::Observe(int node, const std::vector<LineSegment>& se
     observation.phi = segment.phi;
     observation.c = segment.c;
     observation.information = o.information_scale * segment.information;
+    if (o.min_angle_stddev > 0.0 || o.min_offset_stddev > 0.0) {
+      const Eigen::Matrix2d floor =
+          Eigen::Vector2d(o.min_angle_stddev * o.min_angle_stddev,
+                          o.min_offset_stddev * o.min_offset_stddev)
+              .asDiagonal();
+      observation.information = (observation.information.inverse() + floor).inverse();
+    }
     graph->AddLineObservation(observation);
   }
   return continued;

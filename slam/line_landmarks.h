@@ -11,18 +11,24 @@ namespace mrslam {
 namespace slam {
 
 struct LineLandmarkOptions {
-  bool enabled = false;
-  // Shorter pieces, or pieces of fewer returns, are not observed: their lines turn easily.
-  double min_length = 1.0;  // m
-  int min_points = 30;
+  bool enabled = true;
+  // Shorter pieces, or pieces of fewer returns, are not observed. Over seeds 1-32, office /
+  // MIT 31 ATEs were 2.80 / 2.49 cm with 0.5 m and 15, and 3.21 / 2.43 cm with 1 m and 30.
+  double min_length = 0.5;  // m
+  int min_points = 15;
   // A piece continues a landmark when its line is within max_angle of the landmark's, its
   // middle within max_offset of the landmark's line, and it reaches within max_gap of the
   // landmark's extent along the line (a doorway apart). Otherwise it starts a new one.
   double max_angle = 0.05;   // rad
   double max_offset = 0.08;  // m
   double max_gap = 0.5;      // m
-  // The fit's information (from the laser's range noise) times this.
+  // The fit's information (from the laser's range noise) times this, with its standard
+  // deviations raised by these floors (added in quadrature): walls are not quite straight,
+  // and a long wall's fit claims a fraction of a millimetre, so that a pose a centimetre off
+  // would take it for an outlier.
   double information_scale = 1.0;
+  double min_angle_stddev = 0.0;   // rad
+  double min_offset_stddev = 0.0;  // m
 };
 
 // Wall landmarks for the pose graph: each straight wall's line is estimated once, from every

@@ -32,11 +32,12 @@ struct LocalConstraintOptions {
   int min_node_gap = 2;        // the previous node is tied by the sequential constraint
   int max_per_node = 6;        // spread evenly over the candidates' ages, oldest first
   // The information is the matcher's (from the raw range noise, and scaled down when its
-  // residuals exceed it), times this; under the graph's Cauchy loss. Above 1 because the
-  // line smoother averages the noise. Over seeds 1-16 (17 Dec), office / MIT 31 ATEs were
-  // 0.038 / 0.025 m with 2, and 0.033 / 0.035 m with 4; over seeds 1-8, 0.037 / 0.030 m
+  // residuals exceed it), times this; under the graph's Cauchy loss. With the wall
+  // landmarks (SlamOptions::line_landmarks), over seeds 1-32, office / MIT 31 ATEs were
+  // 3.21 / 2.43 cm with 1 and 3.22 / 2.97 cm with 2. Without them 2 was best: over seeds
+  // 1-16, 0.038 / 0.025 m with 2, 0.033 / 0.035 m with 4; over seeds 1-8, 0.037 / 0.030 m
   // with 1 and 0.039 / 0.036 m with 8 (the value before the smoother).
-  double information_scale = 2.0;
+  double information_scale = 1.0;
   ScanToScanMatcherOptions matcher = MatcherForSmoothedScans();
 
   // The line smoother (SlamOptions::line_smoother) has already put wall returns on their
@@ -122,7 +123,8 @@ struct SlamOptions {
   // current pose follows the newest node's correction. Node 0 stays the map origin.
   LoopClosureOptions loop_closure;
   LocalConstraintOptions local_constraints;
-  // Wall landmarks from the line smoother's pieces (needs line_smoother.enabled).
+  // Wall landmarks from the line smoother's pieces (needs line_smoother.enabled and
+  // loop_closure.enabled, which holds the pose graph).
   LineLandmarkOptions line_landmarks;
   PoseGraphOptions pose_graph;
   // Standard deviations of a sequential constraint over the front end's motion between two

@@ -369,6 +369,8 @@ int Main(int argc, char** argv) {
   app.add_option("--lines-max-offset", options.line_landmarks.max_offset, "m");
   app.add_option("--lines-max-gap", options.line_landmarks.max_gap, "m");
   app.add_option("--lines-info-scale", options.line_landmarks.information_scale, "");
+  app.add_option("--lines-min-angle-stddev", options.line_landmarks.min_angle_stddev, "rad");
+  app.add_option("--lines-min-offset-stddev", options.line_landmarks.min_offset_stddev, "m");
   app.add_option("--local-fit-lines", options.local_constraints.matcher.fit_returns_to_lines,
                  "0/1");
   app.add_option("--local-min-overlap", options.local_constraints.matcher.min_overlap, "");
