@@ -1,7 +1,7 @@
 #include "slam/line_landmarks.h"
 
-#include <algorithm>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -61,10 +61,9 @@ int LineLandmarkAssociator::Observe(int node, const std::vector<LineSegment>& se
     observation.c = segment.c;
     observation.information = o.information_scale * segment.information;
     if (o.min_angle_stddev > 0.0 || o.min_offset_stddev > 0.0) {
-      const Eigen::Matrix2d floor =
-          Eigen::Vector2d(o.min_angle_stddev * o.min_angle_stddev,
-                          o.min_offset_stddev * o.min_offset_stddev)
-              .asDiagonal();
+      const Eigen::Matrix2d floor = Eigen::Vector2d(o.min_angle_stddev * o.min_angle_stddev,
+                                                    o.min_offset_stddev * o.min_offset_stddev)
+                                        .asDiagonal();
       observation.information = (observation.information.inverse() + floor).inverse();
     }
     graph->AddLineObservation(observation);

@@ -86,9 +86,10 @@ TEST_CASE("a wall's pieces join one landmark; other walls and the other face sta
   CHECK(associator.Observe(4, {SeenFrom(graph.pose(4), 0.0, 3.0)}, &graph) == 0);
   CHECK(graph.num_lines() == 5);
   // Pieces too short or of too few returns are not observed at all.
-  LineSegment short_piece = SeenFrom(graph.pose(0), 0.0, 3.0, 0.5);
+  const LineLandmarkOptions& options = associator.options();
+  const LineSegment short_piece = SeenFrom(graph.pose(0), 0.0, 3.0, 0.9 * options.min_length);
   LineSegment sparse_piece = SeenFrom(graph.pose(0), 0.0, 3.0);
-  sparse_piece.points = 10;
+  sparse_piece.points = options.min_points - 1;
   const size_t observations = graph.line_observations().size();
   CHECK(associator.Observe(0, {short_piece, sparse_piece}, &graph) == 0);
   CHECK(graph.line_observations().size() == observations);

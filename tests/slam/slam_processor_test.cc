@@ -339,6 +339,53 @@ TEST_CASE("local constraints tie each node to older scans near it, close to the 
   CHECK(without.counters().local_constraints == 0);
 }
 
+TEST_CASE("wall landmarks: each wall is one line, seen by many nodes, on the true wall",
+          "[slam][processor][line_landmarks]") {
+  const SegmentWorld world = testing::MakeTwoRooms();
+  const std::vector<Rigid2> truth = TwoLaps();
+  SlamProcessor slam;
+  std::vector<Rigid2> node_truth;
+  const RunResult result = Run(world, truth, &slam, 0.05, 2, &node_truth);
+  const PoseGraph& graph = slam.pose_graph();
+  REQUIRE(static_cast<int>(node_truth.size()) == graph.num_nodes());
+  INFO(graph.num_lines() << " lines, " << graph.line_observations().size() << " observations, "
+                         << graph.num_nodes() << " nodes");
+  CHECK(slam.counters().lines == graph.num_lines());
+  CHECK(slam.counters().line_observations ==
+        static_cast<int64_t>(graph.line_observations().size()));
+  CHECK(graph.num_lines() > 5);
+  // Two laps of two rooms: the walls are seen again and again, not started anew each time.
+  CHECK(graph.line_observations().size() > 8 * static_cast<size_t>(graph.num_lines()));
+  // Each line against what its observers saw: from a node's true pose, the estimated line
+  // (in the world) lies where the node's own fit put the wall, to within the fits' noise.
+  std::vector<double> distances, angles;
+  for (const LineObservation& o : graph.line_observations()) {
+    const GraphLine& line = graph.line(o.line);
+    const double world_phi = line.phi + truth.front().angle();
+    const Eigen::Vector2d normal(std::cos(world_phi), std::sin(world_phi));
+    const double world_c = line.c + normal.dot(truth.front().translation());
+    const Rigid2& node = node_truth[o.node];
+    distances.push_back(std::abs(world_c - normal.dot(node.translation()) - o.c));
+    angles.push_back(std::abs(NormalizeAngle(world_phi - node.angle() - o.phi)));
+  }
+  REQUIRE(distances.size() > 100);
+  std::sort(distances.begin(), distances.end());
+  std::sort(angles.begin(), angles.end());
+  CHECK(distances[distances.size() / 2] < 0.005);
+  CHECK(distances[distances.size() * 9 / 10] < 0.02);
+  CHECK(angles[angles.size() / 2] < 0.003);
+  CHECK(result.max_error < 0.06);
+  CHECK(result.wall_fraction > 0.95);
+
+  SlamOptions off;
+  off.line_landmarks.enabled = false;
+  SlamProcessor without(off);
+  Run(world, truth, &without, 0.05, 2);
+  CHECK(without.counters().lines == 0);
+  CHECK(without.pose_graph().num_lines() == 0);
+  CHECK(without.pose_graph().line_observations().empty());
+}
+
 TEST_CASE("loop closure is deterministic: the same input gives the same poses and map",
           "[slam][processor][loop_closure]") {
   const SegmentWorld world = testing::MakeTwoRooms();
