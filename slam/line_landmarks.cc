@@ -17,6 +17,15 @@ int LineLandmarkAssociator::Observe(int node, const std::vector<LineSegment>& se
     if (segment.points < o.min_points || (segment.last - segment.first).norm() < o.min_length) {
       continue;
     }
+    LineObservation observation;
+    observation.information = o.information_scale * segment.information;
+    if (o.min_angle_stddev > 0.0 || o.min_offset_stddev > 0.0) {
+      const Eigen::Matrix2d floor = Eigen::Vector2d(o.min_angle_stddev * o.min_angle_stddev,
+                                                    o.min_offset_stddev * o.min_offset_stddev)
+                                        .asDiagonal();
+      observation.information = (observation.information.inverse() + floor).inverse();
+    }
+    if (!observation.information.allFinite()) continue;
     const Eigen::Vector2d first = pose * segment.first;
     const Eigen::Vector2d last = pose * segment.last;
     const Eigen::Vector2d middle = 0.5 * (first + last);
@@ -54,18 +63,10 @@ int LineLandmarkAssociator::Observe(int node, const std::vector<LineSegment>& se
     const double a = direction.dot(first), b = direction.dot(last);
     extents_[best].low = std::min({extents_[best].low, a, b});
     extents_[best].high = std::max({extents_[best].high, a, b});
-    LineObservation observation;
     observation.node = node;
     observation.line = best;
     observation.phi = segment.phi;
     observation.c = segment.c;
-    observation.information = o.information_scale * segment.information;
-    if (o.min_angle_stddev > 0.0 || o.min_offset_stddev > 0.0) {
-      const Eigen::Matrix2d floor = Eigen::Vector2d(o.min_angle_stddev * o.min_angle_stddev,
-                                                    o.min_offset_stddev * o.min_offset_stddev)
-                                        .asDiagonal();
-      observation.information = (observation.information.inverse() + floor).inverse();
-    }
     graph->AddLineObservation(observation);
   }
   return continued;

@@ -148,6 +148,52 @@ TEST_CASE("pose graph: the same constraints give the same poses", "[slam][pose_g
   }
 }
 
+// How a node at `pose` sees the map-frame line n . p = c (n at angle phi).
+LineObservation Observation(int node, int line, const Rigid2& pose, double phi, double c) {
+  LineObservation o;
+  o.node = node;
+  o.line = line;
+  o.phi = NormalizeAngle(phi - pose.angle());
+  o.c = c - std::cos(phi) * pose.x() - std::sin(phi) * pose.y();
+  o.information = Eigen::Vector2d(1e5, 1e4).asDiagonal();
+  return o;
+}
+
+TEST_CASE("line observations pin down the poses of nodes that see the same walls",
+          "[slam][pose_graph]") {
+  const std::vector<Rigid2> truth = {Rigid2(), Rigid2(1.0, 0.5, 0.1), Rigid2(-0.5, 1.0, -0.2)};
+  struct Wall {
+    double phi, c;
+  };
+  const std::vector<Wall> walls = {{0.0, 3.0}, {M_PI / 2.0, 2.0}, {M_PI, 2.0}};
+  PoseGraph graph;
+  graph.AddNode(truth[0]);
+  graph.AddNode(truth[1] * Rigid2(0.1, -0.1, 0.05));
+  graph.AddNode(truth[2] * Rigid2(-0.08, 0.05, -0.04));
+  for (const Wall& wall : walls) {
+    // Off by a little: node 0's observations, with the others', must put them back.
+    const int line = graph.AddLine({wall.phi + 0.02, wall.c - 0.05});
+    for (int node = 0; node < 3; ++node) {
+      graph.AddLineObservation(Observation(node, line, truth[node], wall.phi, wall.c));
+    }
+  }
+  const PoseGraphSummary summary = graph.Optimize();
+  CHECK(summary.final_cost < 1e-8);
+  for (int node = 1; node < 3; ++node) {
+    const Rigid2 error = truth[node].inverse() * graph.pose(node);
+    CHECK(error.translation().norm() < 1e-6);
+    CHECK(std::abs(error.angle()) < 1e-6);
+  }
+  for (int line = 0; line < 3; ++line) {
+    CHECK(std::abs(NormalizeAngle(graph.line(line).phi - walls[line].phi)) < 1e-6);
+    CHECK(std::abs(graph.line(line).c - walls[line].c) < 1e-6);
+  }
+  CHECK_THROWS_AS(graph.AddLineObservation({3, 0, 0.0, 1.0, Eigen::Matrix2d::Identity()}),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(graph.AddLineObservation({0, 3, 0.0, 1.0, Eigen::Matrix2d::Identity()}),
+                  std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace slam
 }  // namespace mrslam

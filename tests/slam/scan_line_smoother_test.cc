@@ -116,6 +116,37 @@ TEST_CASE("line smoothing skips beams it is told to skip, and bad input", "[slam
   CHECK(ranges == raw);
 }
 
+TEST_CASE("the line smoother reports each wall piece's line and its information",
+          "[slam][line_smoother]") {
+  const testing::SegmentWorld world = testing::MakeRoomWithFurniture();
+  ScanLineSmootherOptions options;
+  options.range_noise_constant = 0.02;  // the synthetic noise, at every range
+  options.range_noise_fraction = 0.0;
+  ScanLineSmoother smoother(options);
+  std::mt19937_64 rng(3);
+  const Rigid2 pose(2.0, 3.0, 0.3);
+  const LaserScan scan = world.Scan(pose, 0.0, 0.02, &rng);
+  std::vector<float> ranges;
+  const ScanLineSmootherStats stats = smoother.Smooth(scan, {}, &ranges);
+  REQUIRE(stats.segments >= 3);
+  REQUIRE(static_cast<int>(smoother.segments().size()) == stats.segments);
+  for (const LineSegment& segment : smoother.segments()) {
+    CHECK(segment.c > 0.0);
+    CHECK(segment.points >= options.min_points);
+    CHECK(segment.information.determinant() > 0.0);
+    CHECK(segment.information(0, 0) > 0.0);
+    // The fitted line lies on a true wall. Its ends are less sure than its middle: a few
+    // returns on a piece's ends may be round a corner (the smoother leaves them raw).
+    const Eigen::Vector2d normal(std::cos(segment.phi), std::sin(segment.phi));
+    for (const double t : {0.0, 0.5, 1.0}) {
+      const Eigen::Vector2d p = segment.first + t * (segment.last - segment.first);
+      const Eigen::Vector2d foot = p - normal * (normal.dot(p) - segment.c);
+      INFO("piece of " << segment.points << " returns, at " << t << " of its length");
+      CHECK(world.DistanceToNearestWall(pose * foot) < (t == 0.5 ? 0.02 : 0.05));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace slam
 }  // namespace mrslam
