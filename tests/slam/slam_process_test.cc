@@ -143,6 +143,7 @@ TEST_CASE("mrslam-slam rejects a malformed slam section, naming the file and key
       {"slam: {update_angle: wide}", "slam.update_angle"},
       {"slam: {loop_closure: maybe}", "slam.loop_closure"},
       {"slam: {line_smoothing: [true]}", "slam.line_smoothing"},
+      {"slam: {wall_landmarks: 2}", "slam.wall_landmarks"},
       {"slam: [resolution, 0.05]", "'slam'"},
   };
   const std::string bin = std::string(MRSLAM_BINARY_DIR) + "/bin/";
