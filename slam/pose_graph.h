@@ -11,10 +11,13 @@ namespace slam {
 
 struct PoseGraphOptions {
   // Gauss-Newton iterations per Optimize(); it stops earlier once a step moves no pose by
-  // more than the thresholds.
+  // more than the thresholds. A tenth of a millimetre and 10 µrad are far below what the
+  // scans resolve: with thresholds ten times smaller a call took 7.3 iterations instead of
+  // 4.7 (the office, seed 1) and a bench run 23 s instead of 17 s, for no change in ATE
+  // beyond the seeds' spread (slam/README.md, session 9).
   int max_iterations = 15;
-  double min_translation_step = 1e-5;  // m
-  double min_angle_step = 1e-6;        // rad
+  double min_translation_step = 1e-4;  // m
+  double min_angle_step = 1e-5;        // rad
   // Cauchy loss on robust constraints, on the whitened residual s = e^T I e: cost
   // c^2 / 2 * ln(1 + s / c^2), weight 1 / (1 + s / c^2). A loop closure that disagrees with
   // the rest of the graph by many standard deviations is all but ignored. Huber (linear

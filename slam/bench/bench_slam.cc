@@ -8,6 +8,7 @@
 #include <ctime>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -383,6 +384,9 @@ int Main(int argc, char** argv) {
   app.add_option("--local-thickness", options.local_constraints.matcher.line_thickness_noise, "");
   app.add_option("--rebuild-interval", options.rebuild_min_node_interval, "nodes");
   app.add_option("--robust-scale", options.pose_graph.robust_scale, "Cauchy");
+  app.add_option("--graph-iterations", options.pose_graph.max_iterations, "per optimisation");
+  app.add_option("--graph-min-step-m", options.pose_graph.min_translation_step, "m");
+  app.add_option("--graph-min-step-rad", options.pose_graph.min_angle_step, "rad");
   app.add_option("--rebuild-min-translation", options.rebuild_min_translation, "m");
   app.add_option("--rebuild-min-angle", options.rebuild_min_angle, "rad");
   app.add_option("--node-t-stddev", options.node_translation_stddev, "m");
@@ -475,6 +479,9 @@ int Main(int argc, char** argv) {
       if (!json && seeds.size() > 1) PrintMeans(c.name, all);
     }
   } catch (const InputError& e) {
+    std::cerr << "mrslam-bench-slam: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {  // options that SlamProcessor refuses
     std::cerr << "mrslam-bench-slam: " << e.what() << "\n";
     return kExitBadInput;
   }

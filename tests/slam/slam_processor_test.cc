@@ -466,6 +466,19 @@ TEST_CASE("scans before any odometry are still matched", "[slam][processor]") {
   CHECK(slam.pose().pose.angle() == Approx(0.02).margin(0.005));
 }
 
+TEST_CASE("options out of range are refused", "[slam][processor]") {
+  CHECK_NOTHROW(SlamProcessor(SlamOptions()));
+  SlamOptions levels;
+  levels.map.num_levels = 2;
+  CHECK_THROWS_AS(SlamProcessor(levels), std::invalid_argument);
+  SlamOptions iterations;
+  iterations.pose_graph.max_iterations = 0;
+  CHECK_THROWS_AS(SlamProcessor(iterations), std::invalid_argument);
+  SlamOptions step;
+  step.pose_graph.min_translation_step = std::nan("");
+  CHECK_THROWS_AS(SlamProcessor(step), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace slam
 }  // namespace mrslam
