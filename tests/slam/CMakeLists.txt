@@ -25,3 +25,18 @@ if(TARGET mrslam-slam AND TARGET mrslam-sim)
     NETNS)
   add_dependencies(slam_process_test mrslam-slam mrslam-sim)
 endif()
+
+# The benchmark's bad options: exit code 2 and the reason, not an abort. Area "bench", so the
+# sanitizer build (which builds no benchmark) leaves it out.
+if(TARGET mrslam-bench-slam)
+  foreach(bad "--levels;2;map.num_levels" "--graph-iterations;0;pose_graph.max_iterations"
+              "--graph-min-step-m;-1;minimum steps")
+    list(GET bad 0 option)
+    list(GET bad 1 value)
+    list(GET bad 2 reason)
+    add_test(NAME "bench.mrslam-bench-slam ${option} ${value} exits with code 2 and names ${reason}"
+      COMMAND sh -c "out=$(\"$0\" --only office ${option} ${value} 2>&1); rc=$?; echo \"$out\"; \
+[ \"$rc\" -eq 2 ] && printf '%s' \"$out\" | grep -qF '${reason}'"
+        $<TARGET_FILE:mrslam-bench-slam>)
+  endforeach()
+endif()
