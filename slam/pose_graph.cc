@@ -60,6 +60,14 @@ double CauchyWeight(double squared, double scale) {
 
 }  // namespace
 
+PoseGraph::PoseGraph(const PoseGraphOptions& options) : options_(options) {
+  if (options.max_iterations < 1 || !(options.min_translation_step >= 0.0) ||
+      !(options.min_angle_step >= 0.0)) {
+    throw std::invalid_argument(
+        "PoseGraphOptions: max_iterations must be >= 1 and the minimum steps >= 0");
+  }
+}
+
 int PoseGraph::AddNode(const Rigid2& initial_pose) {
   poses_.push_back(initial_pose);
   return num_nodes() - 1;

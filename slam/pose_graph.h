@@ -13,8 +13,8 @@ struct PoseGraphOptions {
   // Gauss-Newton iterations per Optimize(); it stops earlier once a step moves no pose by
   // more than the thresholds. A tenth of a millimetre and 10 µrad are far below what the
   // scans resolve: with thresholds ten times smaller a call took 7.3 iterations instead of
-  // 4.7 (the office, seed 1) and a bench run 23 s instead of 17 s, for no change in ATE
-  // beyond the seeds' spread (slam/README.md, session 9).
+  // 4.7 (the office, seed 1) and the bench's office run 23 s instead of 17 s, for no change
+  // in ATE beyond the seeds' spread (slam/README.md, session 9).
   int max_iterations = 15;
   double min_translation_step = 1e-4;  // m
   double min_angle_step = 1e-5;        // rad
@@ -62,7 +62,8 @@ struct PoseGraphSummary {
 // (Eigen::SimplicialLDLT). Node 0 is fixed: it is the map frame.
 class PoseGraph {
  public:
-  explicit PoseGraph(const PoseGraphOptions& options = PoseGraphOptions()) : options_(options) {}
+  // Throws std::invalid_argument for max_iterations < 1 or a negative or NaN minimum step.
+  explicit PoseGraph(const PoseGraphOptions& options = PoseGraphOptions());
 
   int AddNode(const Rigid2& initial_pose);
   // Throws std::invalid_argument for an unknown node or a constraint of a node to itself.

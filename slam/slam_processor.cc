@@ -65,11 +65,6 @@ SlamProcessor::SlamProcessor(const SlamOptions& options)
     throw std::invalid_argument(
         "SlamOptions: calibration priors must be > 0 and calibration_max_scale >= 1");
   }
-  if (options.pose_graph.max_iterations < 1 || !(options.pose_graph.min_translation_step >= 0.0) ||
-      !(options.pose_graph.min_angle_step >= 0.0)) {
-    throw std::invalid_argument(
-        "SlamOptions: pose_graph.max_iterations must be >= 1 and its minimum steps >= 0");
-  }
   hits_robot_.reserve(1024);
   no_return_robot_.reserve(1024);
   hits_map_.reserve(1024);

@@ -295,6 +295,11 @@ void PrintMeans(const std::string& scenario, const std::vector<Result>& all) {
   std::fflush(stdout);
 }
 
+int ReportBadInput(const std::exception& e) {
+  std::cerr << "mrslam-bench-slam: " << e.what() << "\n";
+  return kExitBadInput;
+}
+
 int Main(int argc, char** argv) {
   CLI::App app{"mrslam-bench-slam: SLAM accuracy and speed along routes in simulated buildings"};
   std::string source_dir = MRSLAM_SOURCE_DIR;
@@ -479,11 +484,9 @@ int Main(int argc, char** argv) {
       if (!json && seeds.size() > 1) PrintMeans(c.name, all);
     }
   } catch (const InputError& e) {
-    std::cerr << "mrslam-bench-slam: " << e.what() << "\n";
-    return kExitBadInput;
+    return ReportBadInput(e);
   } catch (const std::invalid_argument& e) {  // options that SlamProcessor refuses
-    std::cerr << "mrslam-bench-slam: " << e.what() << "\n";
-    return kExitBadInput;
+    return ReportBadInput(e);
   }
   if (json) std::cout << nlohmann::json{{"results", results}}.dump() << "\n";
   return 0;

@@ -29,7 +29,7 @@ endif()
 # The benchmark's bad options: exit code 2 and the reason, not an abort. Area "bench", so the
 # sanitizer build (which builds no benchmark) leaves it out.
 if(TARGET mrslam-bench-slam)
-  foreach(bad "--levels;2;map.num_levels" "--graph-iterations;0;pose_graph.max_iterations"
+  foreach(bad "--levels;2;map.num_levels" "--graph-iterations;0;max_iterations"
               "--graph-min-step-m;-1;minimum steps")
     list(GET bad 0 option)
     list(GET bad 1 value)

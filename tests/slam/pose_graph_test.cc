@@ -113,7 +113,7 @@ TEST_CASE("pose graph: a wrong loop constraint is weighed down by the robust los
   CHECK(trusting.RobustWeight(trusting.constraints().back()) == 1.0);
 }
 
-TEST_CASE("pose graph: exact constraints are a fixed point, bad indices are refused",
+TEST_CASE("pose graph: exact constraints are a fixed point, bad indices and options are refused",
           "[slam][pose_graph]") {
   const std::vector<Rigid2> truth = Circle();
   PoseGraph graph;
@@ -133,6 +133,12 @@ TEST_CASE("pose graph: exact constraints are a fixed point, bad indices are refu
   CHECK_THROWS_AS(graph.AddConstraint(bad), std::invalid_argument);
   bad.to = 0;
   CHECK_THROWS_AS(graph.AddConstraint(bad), std::invalid_argument);
+  PoseGraphOptions no_iterations;
+  no_iterations.max_iterations = 0;
+  CHECK_THROWS_AS(PoseGraph(no_iterations), std::invalid_argument);
+  PoseGraphOptions negative_step;
+  negative_step.min_angle_step = -1e-6;
+  CHECK_THROWS_AS(PoseGraph(negative_step), std::invalid_argument);
 }
 
 TEST_CASE("pose graph: the same constraints give the same poses", "[slam][pose_graph]") {
