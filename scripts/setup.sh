@@ -7,12 +7,13 @@ PACKAGES="
   build-essential cmake ninja-build pkg-config git
   libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless
-  catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev
+  catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev zlib1g-dev
   iproute2 util-linux
   clang-14 libclang-rt-14-dev llvm-14
 "
 # clang-14 + libclang-rt-14-dev: libFuzzer, ASan and UBSan for scripts/sanitize-test;
 # llvm-14: its llvm-symbolizer, without which sanitizer reports carry no file:line.
+# zlib1g-dev: datasets/ reads the gzip-compressed CARMEN laser logs.
 
 missing=""
 for pkg in $PACKAGES; do
