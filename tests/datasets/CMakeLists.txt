@@ -1,0 +1,6 @@
+# datasets area: the CARMEN log reader, odometry with drift, and the offline SLAM on logs.
+find_package(ZLIB REQUIRED)  # the gzip test writes its own .gz
+mrslam_add_catch_test(datasets_tests datasets
+  SOURCES
+    carmen_log_test.cc
+  LIBS mrslam::datasets mrslam::common ZLIB::ZLIB)
