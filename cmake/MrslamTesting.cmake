@@ -22,7 +22,17 @@ if(MRSLAM_BUILD_TESTS)
 endif()
 
 set(MRSLAM_NETNS_RUN ${CMAKE_SOURCE_DIR}/tools/netns-run)
-set(MRSLAM_TEST_DATA_DIR ${CMAKE_SOURCE_DIR}/tests/data)
+# The real maps and logs (never committed; see the README's "Real data"). Tests read the
+# environment's MRSLAM_DATA_DIR at run time first, then this.
+if(DEFINED ENV{MRSLAM_DATA_DIR})
+  set(MRSLAM_DATA_DIR_DEFAULT "$ENV{MRSLAM_DATA_DIR}")
+else()
+  get_filename_component(MRSLAM_DATA_DIR_DEFAULT "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
+endif()
+set(MRSLAM_DATA_DIR "${MRSLAM_DATA_DIR_DEFAULT}" CACHE PATH
+  "folder of the real maps/ and logs/ (default ../shared beside the source tree)")
+# A test that prints this marker found its data missing: ctest reports it as skipped.
+set(MRSLAM_SKIP_REGEX "MRSLAM_SKIPPED:")
 
 function(mrslam_add_catch_test name area)
   cmake_parse_arguments(ARG "NETNS" "" "SOURCES;LIBS" ${ARGN})
@@ -34,18 +44,20 @@ function(mrslam_add_catch_test name area)
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE mrslam_catch_main ${ARG_LIBS})
   endif()
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
-    MRSLAM_TEST_DATA_DIR="${MRSLAM_TEST_DATA_DIR}"
+    MRSLAM_DATA_DIR="${MRSLAM_DATA_DIR}"
     MRSLAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     MRSLAM_BINARY_DIR="${CMAKE_BINARY_DIR}")
   catch_discover_tests(${name}
     TEST_PREFIX "${area}."
     TEST_SPEC "*"
     EXTRA_ARGS ""
-    PROPERTIES TIMEOUT 600)
+    PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "${MRSLAM_SKIP_REGEX}")
 endfunction()
 
 function(mrslam_add_netns_test name)
   add_test(NAME ${name} COMMAND ${MRSLAM_NETNS_RUN} ${ARGN})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600
+    SKIP_REGULAR_EXPRESSION "${MRSLAM_SKIP_REGEX}")
 endfunction()

@@ -26,7 +26,8 @@ double BestSimilarity(const CylindricalDescriptor& d, const Descriptor& x,
 }
 
 TEST_CASE("descriptor turning by whole sectors equals describing at the turned orientation") {
-  const ClassifiedGrid grid = ClassifyGrid(Window(LoadTestMap("gdc3_offices.png"), 0, 0, 300, 300));
+  if (testing::TestMapsMissing()) return;
+  const ClassifiedGrid grid = ClassifyGrid(Window(LoadTestMap("gdc3_offices"), 0, 0, 300, 300));
   const CylindricalDescriptor descriptor{CylindricalDescriptorOptions()};
   const double sector = 2.0 * M_PI / kDescriptorSectors;
   const Descriptor base = descriptor.Describe(grid, 150, 150, 0.0);
@@ -38,7 +39,8 @@ TEST_CASE("descriptor turning by whole sectors equals describing at the turned o
 }
 
 TEST_CASE("descriptors of corners are invariant to rotating the map") {
-  const OccupancyGrid map = Window(LoadTestMap("gdc3_offices.png"), 150, 0, 360, 360);
+  if (testing::TestMapsMissing()) return;
+  const OccupancyGrid map = Window(LoadTestMap("gdc3_offices"), 150, 0, 360, 360);
   const CornerDetector detector{CornerDetectorOptions()};
   const CylindricalDescriptor descriptor{CylindricalDescriptorOptions()};
   const ClassifiedGrid original = ClassifyGrid(map);
@@ -72,7 +74,8 @@ TEST_CASE("descriptors of corners are invariant to rotating the map") {
 }
 
 TEST_CASE("descriptors of different places are not similar") {
-  const ClassifiedGrid grid = ClassifyGrid(LoadTestMap("gdc3_offices.png"));
+  if (testing::TestMapsMissing()) return;
+  const ClassifiedGrid grid = ClassifyGrid(LoadTestMap("gdc3_offices"));
   const CylindricalDescriptor descriptor{CylindricalDescriptorOptions()};
   // A corridor and a room are far apart in descriptor space.
   const Descriptor a = descriptor.Describe(grid, 300, 200, 0.0);

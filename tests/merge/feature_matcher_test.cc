@@ -17,10 +17,11 @@ using testing::Turn;
 using testing::Window;
 
 TEST_CASE("feature baselines sit behind the same interface and find an easy transform") {
+  if (testing::TestMapsMissing()) return;
   const std::string method = GENERATE(std::string("akaze"), std::string("orb"));
   const std::unique_ptr<MapMatcher> matcher = CreateMatcher(method);
   CHECK(matcher->name() == method);
-  const OccupancyGrid map = LoadTestMap("gdc3_offices.png");
+  const OccupancyGrid map = LoadTestMap("gdc3_offices");
   const OccupancyGrid a = Window(map, 0, 0, 420, 420);
   Rigid2 canvas_to_window;
   const OccupancyGrid b = Turn(Window(map, 150, 0, 420, 420), 0.5, 0.0, 0.0, &canvas_to_window);

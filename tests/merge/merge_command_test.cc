@@ -10,6 +10,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 
+#include "common/map_image.h"
+#include "test_maps.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -38,14 +41,17 @@ fs::path TempDir() {
   return dir;
 }
 
+// The test map `name` (test_maps.h) written as a map_server-levels PNG for the tool to read.
 std::string Data(const std::string& name) {
-  return std::string(MRSLAM_TEST_DATA_DIR) + "/maps/" + name;
+  const fs::path path = TempDir() / (name + ".png");
+  mrslam::SaveGridImage(mrslam::merge::testing::LoadTestMap(name), path.string());
+  return path.string();
 }
 
 // A is columns [0, 400) of the office crop; B is columns [200, 600) turned by 90 degrees in
 // image coordinates, so that xa = -yb + 599, ya = xb.
 void WriteKnownPair(const fs::path& a_path, const fs::path& b_path) {
-  const cv::Mat src = cv::imread(Data("gdc3_offices.png"), cv::IMREAD_GRAYSCALE);
+  const cv::Mat src = cv::imread(Data("gdc3_offices"), cv::IMREAD_GRAYSCALE);
   REQUIRE(src.cols == 700);
   REQUIRE(src.rows == 420);
   const cv::Mat a = src(cv::Rect(0, 0, 400, 420)).clone();
@@ -58,6 +64,7 @@ void WriteKnownPair(const fs::path& a_path, const fs::path& b_path) {
 }
 
 TEST_CASE("merge command prints the known pixel transform as JSON") {
+  if (mrslam::merge::testing::TestMapsMissing()) return;
   const fs::path dir = TempDir();
   const fs::path a = dir / "a.png", b = dir / "b.png", merged = dir / "merged.png";
   WriteKnownPair(a, b);
@@ -82,13 +89,13 @@ TEST_CASE("merge command prints the known pixel transform as JSON") {
 }
 
 TEST_CASE("merge command rejects a non-overlapping pair with a reason") {
+  if (mrslam::merge::testing::TestMapsMissing()) return;
   const fs::path dir = TempDir();
-  const cv::Mat src = cv::imread(Data("gdc3_offices.png"), cv::IMREAD_GRAYSCALE);
+  const cv::Mat src = cv::imread(Data("gdc3_offices"), cv::IMREAD_GRAYSCALE);
   const fs::path a = dir / "left.png";
   REQUIRE(cv::imwrite(a.string(), src(cv::Rect(0, 0, 300, 420)).clone()));
   for (const std::string method : {"paper", "akaze", "orb"}) {
-    const Run run =
-        RunTool(a.string() + " " + Data("intel_lab.png") + " --json --method " + method);
+    const Run run = RunTool(a.string() + " " + Data("intel_lab") + " --json --method " + method);
     INFO(method << ": " << run.out);
     REQUIRE(run.exit_code == 0);
     const nlohmann::json j = nlohmann::json::parse(run.out);
@@ -98,8 +105,9 @@ TEST_CASE("merge command rejects a non-overlapping pair with a reason") {
 }
 
 TEST_CASE("merge command exits 2 on bad input") {
+  if (mrslam::merge::testing::TestMapsMissing()) return;
   const fs::path dir = TempDir();
-  const std::string good = Data("intel_lab.png");
+  const std::string good = Data("intel_lab");
   const fs::path empty = dir / "empty.png";
   std::ofstream(empty.string()).close();
   const fs::path text = dir / "text.pgm";

@@ -48,6 +48,7 @@ bool AllValid(const map_transform_set_t& set) {
 }
 
 TEST_CASE("online merger process publishes the transforms of three maps over LCM") {
+  if (mrslam::merge::testing::TestMapsMissing()) return;
   const char* url = std::getenv("MRSLAM_LCM_URL");
   REQUIRE(url != nullptr);
   const merge::testing::ThreeMaps three = merge::testing::MakeThreeMaps();

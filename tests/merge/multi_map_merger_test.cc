@@ -17,6 +17,7 @@ using testing::MakeThreeMaps;
 using testing::ThreeMaps;
 
 TEST_CASE("Algorithm 1 merges three maps where only (1,3) and (2,3) overlap") {
+  if (testing::TestMapsMissing()) return;
   const ThreeMaps three = MakeThreeMaps();
   const PaperMatcher matcher;
   const MultiMergeResult result = MultiMapMerger(matcher).Merge(three.maps);
@@ -49,6 +50,7 @@ TEST_CASE("Algorithm 1 merges three maps where only (1,3) and (2,3) overlap") {
 }
 
 TEST_CASE("Algorithm 1 stops when nothing more merges") {
+  if (testing::TestMapsMissing()) return;
   ThreeMaps three = MakeThreeMaps();
   // Without R3 there is no bridge between R1 and R2.
   three.maps.pop_back();
@@ -61,6 +63,7 @@ TEST_CASE("Algorithm 1 stops when nothing more merges") {
 }
 
 TEST_CASE("Algorithm 1 asks the pair decision, which can refuse a merge") {
+  if (testing::TestMapsMissing()) return;
   const ThreeMaps three = MakeThreeMaps();
   const PaperMatcher matcher;
   int asked = 0;

@@ -24,7 +24,7 @@ struct KnownPair {
 };
 
 KnownPair MakeKnownPair(double theta_deg, double sx, double sy) {
-  const OccupancyGrid map = LoadTestMap("gdc3_offices.png");
+  const OccupancyGrid map = LoadTestMap("gdc3_offices");
   KnownPair pair;
   pair.a = Window(map, 0, 0, 420, 420);
   const OccupancyGrid b_window = Window(map, 220, 0, 420, 420);
@@ -35,6 +35,7 @@ KnownPair MakeKnownPair(double theta_deg, double sx, double sy) {
 }
 
 TEST_CASE("paper matcher recovers a known transform on a real map in every quadrant") {
+  if (testing::TestMapsMissing()) return;
   const double theta = GENERATE(17.0, 107.0, 197.0, 287.0, 0.0, 90.0, -45.0);
   const KnownPair pair = MakeKnownPair(theta, 3.3, -2.6);
   const PaperMatcher matcher;
@@ -49,6 +50,7 @@ TEST_CASE("paper matcher recovers a known transform on a real map in every quadr
 }
 
 TEST_CASE("paper-exact configuration is the paper's, with every improvement off") {
+  if (testing::TestMapsMissing()) return;
   const PaperMatcherOptions o = PaperMatcherOptions::PaperExact();
   CHECK(o.candidate_similarity == 0.7);
   CHECK(o.ransac.min_inliers == 5);  // more than 4
@@ -76,8 +78,9 @@ TEST_CASE("paper-exact configuration is the paper's, with every improvement off"
 }
 
 TEST_CASE("paper matcher rejects non-overlapping pairs") {
-  const OccupancyGrid offices = LoadTestMap("gdc3_offices.png");
-  const OccupancyGrid intel = LoadTestMap("intel_lab.png");
+  if (testing::TestMapsMissing()) return;
+  const OccupancyGrid offices = LoadTestMap("gdc3_offices");
+  const OccupancyGrid intel = LoadTestMap("intel_lab");
   const PaperMatcher matcher;
   SECTION("different buildings") {
     const MergeResult r = matcher.Match(Window(offices, 0, 0, 400, 420), intel);
@@ -94,8 +97,9 @@ TEST_CASE("paper matcher rejects non-overlapping pairs") {
 }
 
 TEST_CASE("paper matcher rejects bad inputs with a reason, never throws") {
+  if (testing::TestMapsMissing()) return;
   const PaperMatcher matcher;
-  const OccupancyGrid offices = Window(LoadTestMap("gdc3_offices.png"), 0, 0, 300, 300);
+  const OccupancyGrid offices = Window(LoadTestMap("gdc3_offices"), 0, 0, 300, 300);
   GridGeometry g;
   g.width = 50;
   g.height = 40;
@@ -156,6 +160,7 @@ TEST_CASE("cell and frame transforms convert both ways") {
 }
 
 TEST_CASE("unequal resolutions and origins are matched on the finer grid") {
+  if (testing::TestMapsMissing()) return;
   const KnownPair pair = MakeKnownPair(40.0, 0.0, 0.0);
   OccupancyGrid a = pair.a;
   a.geometry.origin = Eigen::Vector2d(1.5, -2.0);

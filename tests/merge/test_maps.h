@@ -1,10 +1,11 @@
 #ifndef MRSLAM_TESTS_MERGE_TEST_MAPS_H_
 #define MRSLAM_TESTS_MERGE_TEST_MAPS_H_
 
-// Real map crops from tests/data/maps (see PROVENANCE.md) and ways to cut, turn and shift
-// them by a known transform.
+// Real maps cut at run time from the data directory (MRSLAM_DATA_DIR, see tests/data_dir.h;
+// the maps are never committed), and ways to cut, turn and shift them by a known transform.
 #include <cmath>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,13 +14,55 @@
 #include "common/rigid2.h"
 #include "merge/map_matcher.h"
 #include "merge/multi_map_merger.h"
+#include "tests/data_dir.h"
 
 namespace mrslam {
 namespace merge {
 namespace testing {
 
+inline OccupancyGrid Window(const OccupancyGrid& g, int x0, int y0, int w, int h);
+
+// A test map: a window of a real map, in image pixels (top row first), loaded through its
+// map_server yaml (so its thresholds decide free, occupied and unknown).
+struct TestMapSource {
+  const char* name;
+  const char* yaml;                // relative to the data directory
+  int column, row, width, height;  // width 0: the whole image
+};
+
+inline const TestMapSource& FindTestMap(const std::string& name) {
+  static const TestMapSource kSources[] = {
+      // UT Austin GDC floor 3, its office wing (700 x 420 px).
+      {"gdc3_offices", "maps/ut_gdc3/3.yaml", 440, 700, 700, 420},
+      // The Intel Research Lab, whole (579 x 581 px).
+      {"intel_lab", "maps/intel_lab/intel.yaml", 0, 0, 0, 0},
+  };
+  for (const TestMapSource& source : kSources) {
+    if (name == source.name) return source;
+  }
+  throw std::invalid_argument("no test map named " + name);
+}
+
+// True (and the test is reported as skipped) when the real maps are not in the data directory.
+inline bool TestMapsMissing() {
+  return mrslam::testing::SkipWithoutData(FindTestMap("gdc3_offices").yaml) ||
+         mrslam::testing::SkipWithoutData(FindTestMap("intel_lab").yaml);
+}
+
+// The tests were written for 0.05 m cells and a frame at the window's corner, whatever the
+// source's yaml says (the Intel map's says 0.1 m).
 inline OccupancyGrid LoadTestMap(const std::string& name) {
-  return LoadMapImage(std::string(MRSLAM_TEST_DATA_DIR) + "/maps/" + name).grid;
+  const TestMapSource& source = FindTestMap(name);
+  const OccupancyGrid whole = LoadMapImage(mrslam::testing::DataFile(source.yaml)).grid;
+  OccupancyGrid map = whole;
+  if (source.width > 0) {
+    // Grid row 0 is the image's bottom row.
+    const int bottom = whole.height() - source.row - source.height;
+    map = Window(whole, source.column, bottom, source.width, source.height);
+  }
+  map.geometry.resolution = 0.05;
+  map.geometry.origin = Eigen::Vector2d::Zero();
+  return map;
 }
 
 // Cells [x0, x0 + w) x [y0, y0 + h) of g, unknown outside it.
@@ -85,7 +128,7 @@ struct ThreeMaps {
 };
 
 inline ThreeMaps MakeThreeMaps() {
-  const OccupancyGrid source = LoadTestMap("gdc3_offices.png");
+  const OccupancyGrid source = LoadTestMap("gdc3_offices");
   ThreeMaps out;
   const struct {
     const char* name;
