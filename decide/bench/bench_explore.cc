@@ -22,6 +22,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/data_directory.h"
 #include "common/errors.h"
 #include "common/map_image.h"
 #include "decide/bench/explore_model.h"
@@ -201,8 +202,8 @@ int main(int argc, char** argv) {
   CLI::App app{"mrslam-bench-explore: multi-robot exploration benchmark"};
   std::string mode = "model";
   std::string office = std::string(MRSLAM_SOURCE_DIR) + "/scenarios/office.yaml";
-  std::string real_map =
-      std::string(MRSLAM_SOURCE_DIR) + "/../shared/maps/mit_building31/building_31.yaml";
+  std::string real_map = DataDirectory(std::string(MRSLAM_SOURCE_DIR) + "/../shared") +
+                         "/maps/mit_building31/building_31.yaml";
   double real_time_limit = 1200.0;
   std::vector<double> real_crop = {24.0, 18.0};
   std::vector<int> robot_counts = {1, 2, 3};

@@ -17,6 +17,7 @@
 #include <random>
 #include <sstream>
 
+#include "common/data_directory.h"
 #include "common/errors.h"
 #include "common/map_image.h"
 #include "merge/classified_grid.h"
@@ -425,13 +426,14 @@ void PrintTables(const std::vector<SourceMap>& maps, int repeats) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Benchmark of the map mergers on real maps"};
-  std::string maps_dir = std::string(MRSLAM_SOURCE_DIR) + "/../shared/maps";
+  std::string maps_dir = DataDirectory(std::string(MRSLAM_SOURCE_DIR) + "/../shared") + "/maps";
   std::string methods_arg = "paper,akaze,orb";
   bool json = false, quick = false, verbose = false, no_tables = false;
   int pairs_per_cell = 6, window = 360, negatives_per_map = 12, big_pairs = 6, repeats_1024 = 3;
   double degrade = 1.0;
   uint64_t seed = 7;
-  app.add_option("--maps-dir", maps_dir, "folder of map folders (default ../shared/maps)");
+  app.add_option("--maps-dir", maps_dir,
+                 "folder of map folders (default $MRSLAM_DATA_DIR/maps, else ../shared/maps)");
   app.add_option("--methods", methods_arg, "comma-separated: paper,paper-exact,akaze,orb");
   app.add_option("--pairs", pairs_per_cell, "positive pairs per map and overlap");
   app.add_option("--negatives", negatives_per_map, "non-overlapping pairs per map");

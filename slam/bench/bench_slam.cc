@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "common/data_directory.h"
 #include "common/errors.h"
 #include "common/map_image.h"
 #include "sim/world/controllers.h"
@@ -304,7 +305,7 @@ int Main(int argc, char** argv) {
   CLI::App app{"mrslam-bench-slam: SLAM accuracy and speed along routes in simulated buildings"};
   std::string source_dir = MRSLAM_SOURCE_DIR;
   std::string scenarios_dir = source_dir + "/scenarios";
-  std::string maps_dir = source_dir + "/../shared/maps";
+  std::string maps_dir = DataDirectory(source_dir + "/../shared") + "/maps";
   std::vector<std::string> only;
   std::vector<double> office_start;
   double seconds = 200.0;
@@ -315,7 +316,8 @@ int Main(int argc, char** argv) {
   bool no_laser_noise = false, no_odometry_noise = false;
   SlamOptions options;
   app.add_option("--scenarios-dir", scenarios_dir, "folder with office.png");
-  app.add_option("--maps-dir", maps_dir, "folder of real floor plans (mit_building31/...)");
+  app.add_option("--maps-dir", maps_dir,
+                 "folder of real floor plans (default $MRSLAM_DATA_DIR/maps, else ../shared/maps)");
   app.add_option("--only", only, "run only these cases: office, mit_building31, intel_lab");
   app.add_option("--office-start", office_start, "x y theta of the office start")->expected(3);
   app.add_option("--seconds", seconds, "simulated seconds per route (>= 180)");
