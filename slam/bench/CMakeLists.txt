@@ -1,6 +1,6 @@
 # Evaluation helpers (routes through floor plans, wall distance field), shared by the
 # benchmark and the process test.
-add_library(mrslam_slam_eval STATIC route_planner.cc)
+add_library(mrslam_slam_eval STATIC route_planner.cc trajectory_metrics.cc)
 target_include_directories(mrslam_slam_eval PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mrslam_slam_eval PUBLIC mrslam::common Eigen3::Eigen PRIVATE ${OpenCV_LIBS})
 add_library(mrslam::slam_eval ALIAS mrslam_slam_eval)
