@@ -375,6 +375,16 @@ ScanOutcome SlamProcessor::AddScan(const LaserScan& scan) {
   return outcome;
 }
 
+void SlamProcessor::InsertScanAt(const LaserScan& scan, const Rigid2& pose) {
+  ++counters_.scans;
+  if (!ExtractBeams(scan)) {
+    ++counters_.degenerate;
+    return;
+  }
+  InsertBeams(hits_robot_, no_return_robot_, pose, &map_);
+  ++counters_.map_updates;
+}
+
 ScanOutcome SlamProcessor::ProcessScan(const LaserScan& scan) {
   ++counters_.scans;
   Rigid2 odometry;

@@ -188,6 +188,9 @@ class SlamProcessor {
 
   void AddOdometry(const OdometryReading& reading);
   ScanOutcome AddScan(const LaserScan& scan);
+  // Inserts scan into the map at pose (map frame), without matching, odometry or pose
+  // graph: a map from known poses (a reference map) built by the same insertion code.
+  void InsertScanAt(const LaserScan& scan, const Rigid2& pose);
 
   // In the map frame, with the pose graph's latest correction.
   const PoseEstimate& pose() const { return published_; }
