@@ -27,6 +27,8 @@ constexpr int kNoReturnDominance = 10;
 // Odometry whose motion between two scans differs from the reference motion by more than
 // this is real odometry (the corrected logs repeat the poses to their printed precision).
 constexpr double kOdometryTolerance = 0.01;  // m and rad
+// Shorter readings are a laser's error codes (0), not distances: invalid.
+constexpr float kMinRange = 0.01f;  // m
 
 // One line split into fields, with what an error message needs to name it.
 struct Fields {
@@ -185,7 +187,7 @@ void ApplyRangeLimits(double param_max, CarmenLog* log) {
       scan_limit = std::nextafter(std::max(top, 0.0f), std::numeric_limits<float>::max());
     }
     s.scan.range_max = static_cast<float>(scan_limit);
-    s.scan.range_min = 0.0f;
+    s.scan.range_min = kMinRange;
     for (float r : s.scan.ranges) log->no_return_readings += slam::IsNoReturn(s.scan, r);
   }
 }
