@@ -1,8 +1,11 @@
-# mrslam_datasets: real laser logs (CARMEN) and odometry with drift for them. No LCM here.
+# mrslam_datasets: real laser logs (CARMEN), odometry with drift for them, and the offline
+# SLAM run on them that `mrslam slam` and `mrslam-bench-slam --logs` share. No LCM here.
 find_package(ZLIB REQUIRED)
 add_library(mrslam_datasets
-  carmen_log.cc)
+  carmen_log.cc
+  drifting_odometry.cc
+  offline_slam.cc)
 target_include_directories(mrslam_datasets PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(mrslam_datasets PUBLIC mrslam::common mrslam::slam Eigen3::Eigen
-  PRIVATE ZLIB::ZLIB)
+target_link_libraries(mrslam_datasets PUBLIC mrslam::common mrslam::slam mrslam::slam_eval
+  mrslam::sim_world Eigen3::Eigen PRIVATE ZLIB::ZLIB)
 add_library(mrslam::datasets ALIAS mrslam_datasets)
