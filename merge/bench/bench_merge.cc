@@ -426,7 +426,8 @@ void PrintTables(const std::vector<SourceMap>& maps, int repeats) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Benchmark of the map mergers on real maps"};
-  std::string maps_dir = DataDirectory(std::string(MRSLAM_SOURCE_DIR) + "/../shared") + "/maps";
+  std::string maps_dir =
+      mrslam::DataDirectory(std::string(MRSLAM_SOURCE_DIR) + "/../shared") + "/maps";
   std::string methods_arg = "paper,akaze,orb";
   bool json = false, quick = false, verbose = false, no_tables = false;
   int pairs_per_cell = 6, window = 360, negatives_per_map = 12, big_pairs = 6, repeats_1024 = 3;
