@@ -175,17 +175,56 @@ void AddRunOptions(CLI::App* command, RunArgs* args) {
       ->check(CLI::PositiveNumber);
 }
 
-int RunScenario(const RunArgs& args, const std::string& bin_dir) {
-  // Validate the scenario here too, so that bad input exits 2 before anything starts.
+namespace {
+
+// Everything a run is started with, decided before any process starts.
+struct RunPlan {
   sim::Scenario scenario;
+  uint64_t seed = 0;
+  double time_limit = 0.0;
+  std::string out_dir;
+  int64_t run_id = 0;
+  std::string lcm_url;
+  std::string controller;
+  std::vector<std::string> robots;
+  fs::path scenario_abs;
+  std::string summary_path;
+  bool lockstep = true;
+};
+
+// The run's processes: those started here, and the participants the sim waits for.
+struct RunProcesses {
+  std::vector<ProcessSpec> specs;
+  std::vector<std::string> expect;
+  std::vector<std::string> sim_argv;
+  std::vector<std::string> common_flags;  // every process's, the sim's too: URL, run id, drops
+};
+
+// How the run's processes ended, as the report gives it.
+struct RunOutcome {
+  int sim_exit = -1;
+  bool interrupted = false;
+  double wall_time = 0.0;
+  nlohmann::json ended_early = nlohmann::json::array();
+  nlohmann::json processes = nlohmann::json::array();
+};
+
+std::string JoinComma(const std::vector<std::string>& items) {
+  std::string joined;
+  for (const auto& item : items) joined += (joined.empty() ? "" : ",") + item;
+  return joined;
+}
+
+// Validates the scenario here too, so that bad input exits 2 before anything starts.
+int LoadRunScenario(const RunArgs& args, sim::Scenario* scenario) {
   try {
-    scenario = sim::LoadScenario(args.scenario_path);
+    *scenario = sim::LoadScenario(args.scenario_path);
   } catch (const InputError& e) {
     std::cerr << "mrslam run: " << e.what() << "\n";
     return kExitBadInput;
   }
   for (const auto& robot : args.robots) {
-    const bool known = std::any_of(scenario.robots.begin(), scenario.robots.end(),
+    const bool known = std::any_of(scenario->robots.begin(), scenario->robots.end(),
                                    [&](const auto& r) { return r.name == robot; });
     if (!known) {
       std::cerr << "mrslam run: --robots: " << robot << " is not a robot of " << args.scenario_path
@@ -193,42 +232,30 @@ int RunScenario(const RunArgs& args, const std::string& bin_dir) {
       return kExitBadInput;
     }
   }
-  const bool sim_here = StartsHere(args, "sim");
-  if (!sim_here && (!args.run_id.has_value() ||
-                    (args.lcm_url.empty() && std::getenv("MRSLAM_LCM_URL") == nullptr))) {
+  if (!StartsHere(args, "sim") &&
+      (!args.run_id.has_value() ||
+       (args.lcm_url.empty() && std::getenv("MRSLAM_LCM_URL") == nullptr))) {
     std::cerr << "mrslam run: --only without sim joins a run started elsewhere: give that "
                  "run's --lcm-url and --run-id\n";
     return kExitBadInput;
   }
-  const uint64_t seed = args.seed.value_or(scenario.seed);
-  const double time_limit = args.time_limit.value_or(scenario.time_limit);
-  const std::string out_dir = args.out_dir.empty() ? "runs/" + scenario.name : args.out_dir;
-  std::error_code ec;
-  fs::create_directories(fs::path(out_dir) / "logs", ec);
-  if (ec) {
-    std::cerr << "mrslam run: cannot create output folder " << out_dir << ": " << ec.message()
-              << "\n";
-    return kExitBadInput;
-  }
+  return 0;
+}
 
-  std::random_device entropy;
-  std::mt19937_64 rng((static_cast<uint64_t>(entropy()) << 32) ^ entropy() ^ getpid());
-  const int64_t random_id = static_cast<int64_t>(rng() >> 1);
-  const int64_t run_id = args.run_id.value_or(random_id);
-  std::string lcm_url = args.lcm_url;
-  if (lcm_url.empty()) {
-    const char* env = std::getenv("MRSLAM_LCM_URL");
-    if (env != nullptr && env[0] != '\0') {
-      lcm_url = env;
-    } else {
-      lcm_url = "udpm://239.255.76.67:" + std::to_string(PickFreePort(rng)) + "?ttl=0";
-    }
-  }
+// The run's own LCM URL: --lcm-url, else MRSLAM_LCM_URL, else a free port of this host.
+std::string ChooseLcmUrl(const RunArgs& args, std::mt19937_64& rng) {
+  if (!args.lcm_url.empty()) return args.lcm_url;
+  const char* env = std::getenv("MRSLAM_LCM_URL");
+  if (env != nullptr && env[0] != '\0') return env;
+  return "udpm://239.255.76.67:" + std::to_string(PickFreePort(rng)) + "?ttl=0";
+}
 
-  std::string controller = args.controller;
+// Resolves --controller auto; returns false when the chosen controller is not built.
+bool ChooseController(const RunArgs& args, const std::string& bin_dir, std::string* controller) {
+  *controller = args.controller;
   const bool can_explore = HasBinary(bin_dir, "mrslam-nav") && HasBinary(bin_dir, "mrslam-decide");
-  if (controller == "auto") {
-    controller = can_explore ? "explore" : "wander";
+  if (*controller == "auto") {
+    *controller = can_explore ? "explore" : "wander";
     // Said even with --quiet: a wandering team never finishes, which would otherwise look
     // like a stalled exploration.
     if (!can_explore) {
@@ -236,297 +263,354 @@ int RunScenario(const RunArgs& args, const std::string& bin_dir) {
                 << "; the robots wander instead of exploring\n";
     }
   }
-  if (controller == "explore" && !can_explore) {
+  if (*controller == "explore" && !can_explore) {
     std::cerr << "mrslam run: --controller explore needs mrslam-nav and mrslam-decide, which "
                  "are not built\n";
+    return false;
+  }
+  return true;
+}
+
+int PlanRun(const RunArgs& args, const std::string& bin_dir, RunPlan* plan) {
+  if (const int code = LoadRunScenario(args, &plan->scenario); code != 0) return code;
+  const sim::Scenario& scenario = plan->scenario;
+  plan->seed = args.seed.value_or(scenario.seed);
+  plan->time_limit = args.time_limit.value_or(scenario.time_limit);
+  plan->out_dir = args.out_dir.empty() ? "runs/" + scenario.name : args.out_dir;
+  std::error_code ec;
+  fs::create_directories(fs::path(plan->out_dir) / "logs", ec);
+  if (ec) {
+    std::cerr << "mrslam run: cannot create output folder " << plan->out_dir << ": " << ec.message()
+              << "\n";
     return kExitBadInput;
   }
+  std::random_device entropy;
+  std::mt19937_64 rng((static_cast<uint64_t>(entropy()) << 32) ^ entropy() ^ getpid());
+  const int64_t random_id = static_cast<int64_t>(rng() >> 1);
+  plan->run_id = args.run_id.value_or(random_id);
+  plan->lcm_url = ChooseLcmUrl(args, rng);
+  if (!ChooseController(args, bin_dir, &plan->controller)) return kExitBadInput;
+  for (const auto& r : scenario.robots) plan->robots.push_back(r.name);
+  plan->scenario_abs = fs::absolute(args.scenario_path);
+  plan->summary_path = (fs::path(plan->out_dir) / "logs" / "sim_summary.json").string();
+  plan->lockstep = !args.realtime.has_value();
+  return 0;
+}
 
-  std::vector<std::string> robots;
-  for (const auto& r : scenario.robots) robots.push_back(r.name);
-  const fs::path scenario_abs = fs::absolute(args.scenario_path);
-  const std::string summary_path = (fs::path(out_dir) / "logs" / "sim_summary.json").string();
-  const std::string common_flags_url = "--lcm-url=" + lcm_url;
-  const std::string common_flags_run = "--run-id=" + std::to_string(run_id);
+// Sender-side message loss (faults.drop_rate): every process gets the same flags and drops
+// only what it publishes itself on those channels.
+std::vector<std::string> DropFlags(const RunPlan& plan) {
+  const sim::FaultOptions& faults = plan.scenario.fault_options;
+  if (!(faults.drop_rate > 0.0)) return {};
+  std::ostringstream rate;
+  rate << std::setprecision(17) << faults.drop_rate;
+  return {"--drop-rate=" + rate.str(),
+          "--drop-channels=" + JoinComma(DropChannelNames(faults, plan.robots)),
+          "--drop-seed=" + std::to_string(plan.seed)};
+}
 
-  std::vector<ProcessSpec> specs;
-  std::vector<std::string> expect;
-  // Sender-side message loss (faults.drop_rate): every process gets the same flags and drops
-  // only what it publishes itself on those channels.
-  std::vector<std::string> drop_flags;
-  const sim::FaultOptions& faults = scenario.fault_options;
-  if (faults.drop_rate > 0.0) {
-    std::string channels;
-    for (const auto& c : DropChannelNames(faults, robots))
-      channels += (channels.empty() ? "" : ",") + c;
-    std::ostringstream rate;
-    rate << std::setprecision(17) << faults.drop_rate;
-    drop_flags = {"--drop-rate=" + rate.str(), "--drop-channels=" + channels,
-                  "--drop-seed=" + std::to_string(seed)};
+// Adds the processes of the run with their common flags. Processes of other hosts are not
+// started here, but the sim still waits for them.
+class ProcessListBuilder {
+ public:
+  ProcessListBuilder(const RunPlan& plan, RunProcesses* out) : out_(out) {
+    out_->common_flags = {"--lcm-url=" + plan.lcm_url, "--run-id=" + std::to_string(plan.run_id)};
+    const std::vector<std::string> drop = DropFlags(plan);
+    out_->common_flags.insert(out_->common_flags.end(), drop.begin(), drop.end());
   }
-  // Processes of other hosts are not started here, but the sim still waits for them.
-  auto add = [&](const std::string& name, std::vector<std::string> argv, bool participant,
-                 bool here = true) {
-    argv.push_back(common_flags_url);
-    argv.push_back(common_flags_run);
-    argv.insert(argv.end(), drop_flags.begin(), drop_flags.end());
-    if (here) specs.push_back({name, std::move(argv), {}});
-    if (participant) expect.push_back(name);
-  };
+  void Add(const std::string& name, std::vector<std::string> argv, bool participant, bool here) {
+    argv.insert(argv.end(), out_->common_flags.begin(), out_->common_flags.end());
+    if (here) out_->specs.push_back({name, std::move(argv), {}});
+    if (participant) out_->expect.push_back(name);
+  }
+
+ private:
+  RunProcesses* out_;
+};
+
+void AddRobotProcesses(const RunArgs& args, const std::string& bin_dir, const RunPlan& plan,
+                       ProcessListBuilder* add) {
+  const std::string scenario = plan.scenario_abs.string();
   const bool use_slam = HasBinary(bin_dir, "mrslam-slam") && !Without(args, "slam");
-  const bool use_merge = HasBinary(bin_dir, "mrslam-merge") && !Without(args, "merge");
-  for (const auto& robot : robots) {
+  for (const auto& robot : plan.robots) {
     if (use_slam) {
-      add("slam_" + robot, {bin_dir + "/mrslam-slam", "--robot", robot, scenario_abs.string()},
-          true, StartsHere(args, "slam", robot));
+      add->Add("slam_" + robot, {bin_dir + "/mrslam-slam", "--robot", robot, scenario}, true,
+               StartsHere(args, "slam", robot));
     }
-    if (controller == "explore" && !Without(args, "nav")) {
-      add("nav_" + robot, {bin_dir + "/mrslam-nav", "--robot", robot, scenario_abs.string()}, true,
-          StartsHere(args, "nav", robot));
+    if (plan.controller == "explore" && !Without(args, "nav")) {
+      add->Add("nav_" + robot, {bin_dir + "/mrslam-nav", "--robot", robot, scenario}, true,
+               StartsHere(args, "nav", robot));
     }
   }
-  std::string robot_list;
-  for (const auto& r : robots) robot_list += (robot_list.empty() ? "" : ",") + r;
-  if (use_merge) {
-    add("merge", {bin_dir + "/mrslam-merge", "--robots", robot_list, scenario_abs.string()}, true,
-        StartsHere(args, "merge"));
+}
+
+void AddTeamProcesses(const RunArgs& args, const std::string& bin_dir, const RunPlan& plan,
+                      ProcessListBuilder* add) {
+  const std::string scenario = plan.scenario_abs.string();
+  const std::string robot_list = JoinComma(plan.robots);
+  if (HasBinary(bin_dir, "mrslam-merge") && !Without(args, "merge")) {
+    add->Add("merge", {bin_dir + "/mrslam-merge", "--robots", robot_list, scenario}, true,
+             StartsHere(args, "merge"));
   }
-  if (controller == "explore" && !Without(args, "decide")) {
+  if (plan.controller == "explore" && !Without(args, "decide")) {
     std::vector<std::string> decide_argv = {bin_dir + "/mrslam-decide", "--robots", robot_list,
-                                            scenario_abs.string()};
+                                            scenario};
     if (!args.policy.empty()) decide_argv.push_back("--policy=" + args.policy);
-    add("decide", decide_argv, true, StartsHere(args, "decide"));
+    add->Add("decide", decide_argv, true, StartsHere(args, "decide"));
   }
   if (HasBinary(bin_dir, "mrslam-render") && !Without(args, "render")) {
     std::vector<std::string> render_argv = {bin_dir + "/mrslam-render",
-                                            scenario_abs.string(),
+                                            scenario,
                                             "--robots",
                                             robot_list,
                                             "--out",
-                                            fs::absolute(out_dir).string(),
+                                            fs::absolute(plan.out_dir).string(),
                                             "--every",
                                             std::to_string(args.snapshot_every_s)};
     if (args.video) render_argv.push_back("--video");
-    add("render", render_argv, true, StartsHere(args, "render"));
+    add->Add("render", render_argv, true, StartsHere(args, "render"));
   }
-  if (!sim_here) {
-    std::cout << "mrslam run: " << specs.size() << " process(es) of run " << run_id << " on "
-              << lcm_url << ", output in " << out_dir << "\n"
-              << std::flush;
-    return RunShare(args, specs, lcm_url, run_id, out_dir);
-  }
-  std::vector<std::string> sim_argv = {
-      bin_dir + "/mrslam-sim", scenario_abs.string(), "--seed=" + std::to_string(seed),
-      "--time-limit=" + std::to_string(time_limit), "--summary=" + summary_path};
-  if (controller == "wander") sim_argv.push_back("--controller=wander");
-  if (args.realtime) sim_argv.push_back("--realtime=" + std::to_string(*args.realtime));
+}
 
-  std::cout << "mrslam run: scenario " << scenario.name << ", seed " << seed << ", "
-            << robots.size() << " robot(s), controller " << controller << "\n"
-            << "mrslam run: LCM URL " << lcm_url << "  run id " << run_id << "\n"
-            << "mrslam run: output in " << out_dir << "\n"
-            << std::flush;
+// The sim's command line; its --expect is added once every participant is known.
+std::vector<std::string> SimArgv(const RunArgs& args, const std::string& bin_dir,
+                                 const RunPlan& plan) {
+  std::vector<std::string> argv = {
+      bin_dir + "/mrslam-sim", plan.scenario_abs.string(), "--seed=" + std::to_string(plan.seed),
+      "--time-limit=" + std::to_string(plan.time_limit), "--summary=" + plan.summary_path};
+  if (plan.controller == "wander") argv.push_back("--controller=wander");
+  if (args.realtime) argv.push_back("--realtime=" + std::to_string(*args.realtime));
+  return argv;
+}
 
-  const bool lockstep = !args.realtime.has_value();
-  if (lockstep) expect.push_back(RunMonitor::kParticipantName);
-  RunMonitor::Config monitor_config;
-  monitor_config.lcm_url = lcm_url;
-  monitor_config.run_id = run_id;
-  monitor_config.lockstep = lockstep;
-  monitor_config.robots = robots;
-  for (const auto& r : scenario.robots) monitor_config.starts.push_back(r.start);
-  monitor_config.floor_plan = &scenario.floor_plan;
-  monitor_config.unknown_is_wall = scenario.sim.unknown_is_wall;
-  RunMonitor monitor(monitor_config);
-  if (!args.log_path.empty()) {
-    try {
-      monitor.RecordTo(args.log_path);
-    } catch (const std::exception& e) {
-      std::cerr << "mrslam run: " << e.what() << "\n";
-      return kExitBadInput;
-    }
-    // The replay needs to know which scenario and robots the log belongs to.
-    nlohmann::json sidecar = {{"scenario_file", scenario_abs.string()},
-                              {"robots", robots},
-                              {"run_id", run_id},
-                              {"seed", seed}};
-    std::ofstream(args.log_path + ".json") << sidecar.dump(2) << "\n";
-    std::cout << "mrslam run: recording every channel into " << args.log_path << "\n";
+RunProcesses ListProcesses(const RunArgs& args, const std::string& bin_dir, const RunPlan& plan) {
+  RunProcesses processes;
+  ProcessListBuilder add(plan, &processes);
+  AddRobotProcesses(args, bin_dir, plan, &add);
+  AddTeamProcesses(args, bin_dir, plan, &add);
+  processes.sim_argv = SimArgv(args, bin_dir, plan);
+  return processes;
+}
+
+RunMonitor::Config MonitorConfig(const RunPlan& plan) {
+  RunMonitor::Config config;
+  config.lcm_url = plan.lcm_url;
+  config.run_id = plan.run_id;
+  config.lockstep = plan.lockstep;
+  config.robots = plan.robots;
+  for (const auto& r : plan.scenario.robots) config.starts.push_back(r.start);
+  config.floor_plan = &plan.scenario.floor_plan;
+  config.unknown_is_wall = plan.scenario.sim.unknown_is_wall;
+  return config;
+}
+
+// --log: every channel into an LCM log, with a sidecar naming the scenario and robots that
+// the replay needs. Returns false when the log cannot be opened.
+bool StartRecording(const RunArgs& args, const RunPlan& plan, RunMonitor* monitor) {
+  if (args.log_path.empty()) return true;
+  try {
+    monitor->RecordTo(args.log_path);
+  } catch (const std::exception& e) {
+    std::cerr << "mrslam run: " << e.what() << "\n";
+    return false;
   }
-  std::mutex fault_mutex;
-  FaultSchedule schedule(faults);
-  ProcessGroup* live_group = nullptr;  // null outside the run's processes' lifetime
-  // Fault events act on the monitor's thread at their tick, restarts by the policy on the
-  // main thread; both share the schedule and the process group under fault_mutex.
-  auto spec_of = [&specs](const std::string& name) -> const ProcessSpec* {
-    for (const auto& spec : specs) {
+  nlohmann::json sidecar = {{"scenario_file", plan.scenario_abs.string()},
+                            {"robots", plan.robots},
+                            {"run_id", plan.run_id},
+                            {"seed", plan.seed}};
+  std::ofstream(args.log_path + ".json") << sidecar.dump(2) << "\n";
+  std::cout << "mrslam run: recording every channel into " << args.log_path << "\n";
+  return true;
+}
+
+// Starts the run's processes and the sim, acts on fault events and restart policies while
+// they run, and stops them all once the sim has ended or on Ctrl-C. Fault events act on the
+// monitor's thread at their tick, restarts by the policy on the main thread; both share the
+// schedule and the process group under mutex_.
+class RunSupervisor {
+ public:
+  RunSupervisor(const RunArgs& args, const RunPlan& plan, RunProcesses* processes,
+                RunMonitor* monitor)
+      : args_(args),
+        plan_(plan),
+        processes_(processes),
+        monitor_(monitor),
+        schedule_(plan.scenario.fault_options) {}
+
+  // Set before the monitor starts: fault events happen at their tick.
+  void InstallTickCallback() {
+    monitor_->SetTickCallback([this](double t) { OnTick(t); });
+  }
+
+  // Returns false when a process could not be started.
+  bool Run(RunOutcome* outcome);
+
+ private:
+  const ProcessSpec* SpecOf(const std::string& name) const {
+    for (const auto& spec : processes_->specs) {
       if (spec.name == name) return &spec;
     }
     return nullptr;
-  };
-  auto restart = [&](const std::string& name, const std::string& why) {
-    const ProcessSpec* spec = spec_of(name);
-    if (spec == nullptr) return;
-    try {
-      live_group->Start(*spec);
-    } catch (const std::exception& e) {
-      std::cerr << "mrslam run: cannot restart " << name << ": " << e.what() << "\n";
-      return;
+  }
+  bool Expected(const std::string& name) const {
+    return std::find(processes_->expect.begin(), processes_->expect.end(), name) !=
+           processes_->expect.end();
+  }
+  void Restart(const std::string& name, const std::string& why);
+  void OnTick(double t);
+  bool StartAll(ProcessGroup* group);
+  void Supervise(ProcessGroup* group, double wall_start, RunOutcome* outcome);
+  void HandleEnded(const std::string& name, int code, RunOutcome* outcome);
+
+  const RunArgs& args_;
+  const RunPlan& plan_;
+  RunProcesses* processes_;
+  RunMonitor* monitor_;
+  std::mutex mutex_;
+  FaultSchedule schedule_;
+  ProcessGroup* live_group_ = nullptr;  // null outside the run's processes' lifetime
+};
+
+void RunSupervisor::Restart(const std::string& name, const std::string& why) {
+  const ProcessSpec* spec = SpecOf(name);
+  if (spec == nullptr) return;
+  try {
+    live_group_->Start(*spec);
+  } catch (const std::exception& e) {
+    std::cerr << "mrslam run: cannot restart " << name << ": " << e.what() << "\n";
+    return;
+  }
+  schedule_.NoteRestarted(name);
+  monitor_->ForgetGone(name);
+  monitor_->AnnounceFault("process_restarted", name, why);
+  std::cerr << "mrslam run: restarted " << name << " (" << why << ")\n";
+}
+
+void RunSupervisor::OnTick(double t) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (live_group_ == nullptr) return;
+  for (const FaultSchedule::Action& a : schedule_.Due(t)) {
+    switch (a.kind) {
+      case FaultSchedule::Action::Kind::kKill:
+        if (live_group_->Kill(a.process)) {
+          std::cerr << "mrslam run: t=" << t << " killed " << a.process << " (" << a.detail
+                    << ")\n";
+          monitor_->AnnounceFault("process_killed", a.process, a.detail);
+          if (Expected(a.process)) monitor_->AnnounceGone(a.process);
+        }
+        break;
+      case FaultSchedule::Action::Kind::kRestart:
+        if (!live_group_->Running(a.process)) Restart(a.process, a.detail);
+        break;
+      case FaultSchedule::Action::Kind::kAnnounceFailure:
+        monitor_->AnnounceFault("failure_injected", a.subject, a.detail);
+        break;
     }
-    schedule.NoteRestarted(name);
-    monitor.ForgetGone(name);
-    monitor.AnnounceFault("process_restarted", name, why);
-    std::cerr << "mrslam run: restarted " << name << " (" << why << ")\n";
-  };
-  monitor.SetTickCallback([&](double t) {
-    std::lock_guard<std::mutex> lock(fault_mutex);
-    if (live_group == nullptr) return;
-    for (const FaultSchedule::Action& a : schedule.Due(t)) {
-      switch (a.kind) {
-        case FaultSchedule::Action::Kind::kKill:
-          if (live_group->Kill(a.process)) {
-            std::cerr << "mrslam run: t=" << t << " killed " << a.process << " (" << a.detail
-                      << ")\n";
-            monitor.AnnounceFault("process_killed", a.process, a.detail);
-            if (std::find(expect.begin(), expect.end(), a.process) != expect.end()) {
-              monitor.AnnounceGone(a.process);
-            }
-          }
-          break;
-        case FaultSchedule::Action::Kind::kRestart:
-          if (!live_group->Running(a.process)) restart(a.process, a.detail);
-          break;
-        case FaultSchedule::Action::Kind::kAnnounceFailure:
-          monitor.AnnounceFault("failure_injected", a.subject, a.detail);
-          break;
-      }
+  }
+}
+
+bool RunSupervisor::StartAll(ProcessGroup* group) {
+  try {
+    for (const auto& spec : processes_->specs) group->Start(spec);
+    std::vector<std::string> sim_argv = processes_->sim_argv;
+    sim_argv.insert(sim_argv.end(), processes_->common_flags.begin(),
+                    processes_->common_flags.end());
+    processes_->specs.push_back({"sim", std::move(sim_argv), {}});
+    group->Start(processes_->specs.back());
+  } catch (const std::exception& e) {
+    std::cerr << "mrslam run: " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
+void RunSupervisor::HandleEnded(const std::string& name, int code, RunOutcome* outcome) {
+  if (name == "sim") {
+    outcome->sim_exit = code;
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::cerr << "mrslam run: " << name << " exited with code " << code << "\n";
+  if (Expected(name)) monitor_->AnnounceGone(name);
+  outcome->ended_early.push_back({{"process", name}, {"exit_code", code}});
+  if (schedule_.ShouldRestartNow(name, code)) {
+    Restart(name, "launcher.restart: on-failure after exit code " + std::to_string(code));
+  }
+}
+
+void RunSupervisor::Supervise(ProcessGroup* group, double wall_start, RunOutcome* outcome) {
+  const bool show_progress = isatty(STDOUT_FILENO) != 0;
+  double next_progress = WallSeconds();
+  while (true) {
+    if (show_progress && WallSeconds() >= next_progress) {
+      std::cout << "\r\033[K" << monitor_->ProgressLine(WallSeconds() - wall_start) << std::flush;
+      next_progress += 0.5;
     }
-  });
-  monitor.Start();
-  std::string expect_list;
-  for (const auto& e : expect) expect_list += (expect_list.empty() ? "" : ",") + e;
-  if (!expect_list.empty()) sim_argv.push_back("--expect=" + expect_list);
+    for (const auto& [name, code] : group->Reap()) HandleEnded(name, code, outcome);
+    if (outcome->sim_exit >= 0) break;
+    if (lcmio::StopSignalReceived()) {
+      outcome->interrupted = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (show_progress) std::cout << "\r\033[K" << std::flush;
+}
+
+bool RunSupervisor::Run(RunOutcome* outcome) {
+  const std::string expect_list = JoinComma(processes_->expect);
+  if (!expect_list.empty()) processes_->sim_argv.push_back("--expect=" + expect_list);
   lcmio::InstallStopSignalHandlers();
   const double wall_start = WallSeconds();
-  int sim_exit = -1;
-  bool interrupted = false;
-  nlohmann::json ended_early = nlohmann::json::array();
-  nlohmann::json processes = nlohmann::json::array();
+  ProcessGroupOptions group_options;
+  group_options.log_dir = (fs::path(plan_.out_dir) / "logs").string();
+  group_options.echo = !args_.quiet;
+  ProcessGroup group(group_options);
   {
-    ProcessGroupOptions group_options;
-    group_options.log_dir = (fs::path(out_dir) / "logs").string();
-    group_options.echo = !args.quiet;
-    ProcessGroup group(group_options);
-    {
-      std::lock_guard<std::mutex> lock(fault_mutex);
-      live_group = &group;
-    }
-    try {
-      for (const auto& spec : specs) group.Start(spec);
-      add("sim", sim_argv, false);
-      group.Start(specs.back());
-    } catch (const std::exception& e) {
-      std::cerr << "mrslam run: " << e.what() << "\n";
-      return 1;
-    }
-    const bool show_progress = isatty(STDOUT_FILENO) != 0;
-    double next_progress = WallSeconds();
-    while (true) {
-      if (show_progress && WallSeconds() >= next_progress) {
-        std::cout << "\r\033[K" << monitor.ProgressLine(WallSeconds() - wall_start) << std::flush;
-        next_progress += 0.5;
-      }
-      for (const auto& [name, code] : group.Reap()) {
-        if (name == "sim") {
-          sim_exit = code;
-        } else {
-          std::lock_guard<std::mutex> lock(fault_mutex);
-          std::cerr << "mrslam run: " << name << " exited with code " << code << "\n";
-          if (std::find(expect.begin(), expect.end(), name) != expect.end()) {
-            monitor.AnnounceGone(name);
-          }
-          ended_early.push_back({{"process", name}, {"exit_code", code}});
-          if (schedule.ShouldRestartNow(name, code)) {
-            restart(name, "launcher.restart: on-failure after exit code " + std::to_string(code));
-          }
-        }
-      }
-      if (sim_exit >= 0) break;
-      if (lcmio::StopSignalReceived()) {
-        interrupted = true;
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    {
-      // No fault acts once the run is over.
-      std::lock_guard<std::mutex> lock(fault_mutex);
-      live_group = nullptr;
-    }
-    group.StopAll();
-    if (show_progress) std::cout << "\r\033[K" << std::flush;
-    for (const auto& spec : specs) {
-      if (spec.name == "sim") continue;
-      processes.push_back({{"name", spec.name},
-                           {"restarts", schedule.restarts(spec.name)},
-                           {"killed_by_fault", schedule.WasKilled(spec.name)},
-                           {"exit_code", group.ExitCode(spec.name)}});
-    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    live_group_ = &group;
   }
-  const double wall_time = WallSeconds() - wall_start;
-  // Let the last messages arrive before the summary is taken.
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  monitor.Stop();
-
-  nlohmann::json sim_summary = nlohmann::json::object();
+  if (!StartAll(&group)) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    live_group_ = nullptr;
+    return false;
+  }
+  Supervise(&group, wall_start, outcome);
   {
-    std::ifstream in(summary_path);
-    if (in) {
-      try {
-        in >> sim_summary;
-      } catch (const nlohmann::json::exception&) {
-        sim_summary = nlohmann::json::object();
-      }
-    }
+    // No fault acts once the run is over.
+    std::lock_guard<std::mutex> lock(mutex_);
+    live_group_ = nullptr;
   }
-  const std::string end_reason =
-      interrupted ? "interrupted" : sim_summary.value("end_reason", std::string("sim_failed"));
-  const double sim_time = sim_summary.value("sim_time_s", monitor.last_utime() * 1e-6);
-  nlohmann::json heard = monitor.Summary(sim_time);
+  group.StopAll();
+  for (const auto& spec : processes_->specs) {
+    if (spec.name == "sim") continue;
+    outcome->processes.push_back({{"name", spec.name},
+                                  {"restarts", schedule_.restarts(spec.name)},
+                                  {"killed_by_fault", schedule_.WasKilled(spec.name)},
+                                  {"exit_code", group.ExitCode(spec.name)}});
+  }
+  outcome->wall_time = WallSeconds() - wall_start;
+  return true;
+}
 
-  nlohmann::json report;
-  report["schema_version"] = 1;
-  report["scenario"] = scenario.name;
-  report["scenario_file"] = scenario_abs.string();
-  report["seed"] = seed;
-  report["controller"] = controller;
-  report["policy"] = args.policy.empty() ? "paper" : args.policy;
-  report["lcm_url"] = lcm_url;
-  report["run_id"] = run_id;
-  report["end_reason"] = end_reason;
-  report["finished"] = end_reason == "finished";
-  report["time_limit_s"] = time_limit;
-  report["sim_time_s"] = sim_time;
-  report["exploration_time_s"] = end_reason == "finished" ? nlohmann::json(sim_time) : nullptr;
-  report["t90_s"] = heard.value("t90_s", nlohmann::json(nullptr));
-  report["coverage"] = heard.value("coverage", nlohmann::json(nullptr));
-  report["reconstruction_error_m"] = heard.value("reconstruction_error_m", nlohmann::json(nullptr));
-  report["coverage_series"] = heard.value("coverage_series", nlohmann::json::array());
-  report["wall_time_s"] = wall_time;
-  report["realtime_factor"] = wall_time > 0 ? sim_time / wall_time : 0.0;
-  report["merge"] = heard["merge"];
-  report["sim"] = {
-      {"ticks", sim_summary.value("ticks", 0)},
-      {"resent_ticks", sim_summary.value("resent_ticks", 0)},
-      {"dropped_participants", sim_summary.value("dropped_participants", nlohmann::json::array())},
-      {"exit_code", sim_exit}};
-  report["processes_ended_early"] = ended_early;
-  report["processes"] = processes;
-  report["messages"] = heard["messages"];
-  report["faults"] = heard["faults"];
+nlohmann::json ReadSimSummary(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nlohmann::json::object();
+  try {
+    nlohmann::json summary;
+    in >> summary;
+    return summary;
+  } catch (const nlohmann::json::exception&) {
+    return nlohmann::json::object();
+  }
+}
+
+// Each robot's entry: what the sim says of its true motion, and what the monitor heard.
+nlohmann::json RobotReports(const RunPlan& plan, const nlohmann::json& sim_summary,
+                            const nlohmann::json& heard) {
   nlohmann::json robot_list_json = nlohmann::json::array();
   const nlohmann::json sim_robots = sim_summary.value("robots", nlohmann::json::array());
-  for (const auto& robot : robots) {
+  for (const auto& robot : plan.robots) {
     nlohmann::json r = {{"name", robot}};
     for (const auto& s : sim_robots) {
       if (s.value("name", "") != robot) continue;
@@ -547,37 +631,136 @@ int RunScenario(const RunArgs& args, const std::string& bin_dir) {
     }
     robot_list_json.push_back(r);
   }
-  report["robots"] = robot_list_json;
-  // Team totals, as Explore-Bench defines them: overlap = sum of own coverages - 1.
+  return robot_list_json;
+}
+
+// Team totals, as Explore-Bench defines them: overlap = sum of own coverages - 1.
+void AddTeamTotals(nlohmann::json* report) {
   double total_distance = 0.0, coverage_sum = 0.0;
   bool have_coverage = false;
-  for (const auto& r : robot_list_json) {
+  for (const auto& r : (*report)["robots"]) {
     total_distance += r.value("distance_m", 0.0);
     if (r["coverage"].is_number()) {
       coverage_sum += r["coverage"].get<double>();
       have_coverage = true;
     }
   }
-  report["distance_m"] = total_distance;
-  report["overlap"] = have_coverage ? nlohmann::json(coverage_sum - 1.0) : nlohmann::json(nullptr);
+  (*report)["distance_m"] = total_distance;
+  (*report)["overlap"] =
+      have_coverage ? nlohmann::json(coverage_sum - 1.0) : nlohmann::json(nullptr);
+}
+
+nlohmann::json RunHeader(const RunArgs& args, const RunPlan& plan, const std::string& end_reason,
+                         double sim_time) {
+  nlohmann::json report;
+  report["schema_version"] = 1;
+  report["scenario"] = plan.scenario.name;
+  report["scenario_file"] = plan.scenario_abs.string();
+  report["seed"] = plan.seed;
+  report["controller"] = plan.controller;
+  report["policy"] = args.policy.empty() ? "paper" : args.policy;
+  report["lcm_url"] = plan.lcm_url;
+  report["run_id"] = plan.run_id;
+  report["end_reason"] = end_reason;
+  report["finished"] = end_reason == "finished";
+  report["time_limit_s"] = plan.time_limit;
+  report["sim_time_s"] = sim_time;
+  report["exploration_time_s"] = end_reason == "finished" ? nlohmann::json(sim_time) : nullptr;
+  return report;
+}
+
+nlohmann::json BuildReport(const RunArgs& args, const RunPlan& plan, const RunOutcome& outcome,
+                           RunMonitor* monitor, std::string* end_reason) {
+  const nlohmann::json sim_summary = ReadSimSummary(plan.summary_path);
+  *end_reason = outcome.interrupted ? "interrupted"
+                                    : sim_summary.value("end_reason", std::string("sim_failed"));
+  const double sim_time = sim_summary.value("sim_time_s", monitor->last_utime() * 1e-6);
+  nlohmann::json heard = monitor->Summary(sim_time);
+  nlohmann::json report = RunHeader(args, plan, *end_reason, sim_time);
+  report["t90_s"] = heard.value("t90_s", nlohmann::json(nullptr));
+  report["coverage"] = heard.value("coverage", nlohmann::json(nullptr));
+  report["reconstruction_error_m"] = heard.value("reconstruction_error_m", nlohmann::json(nullptr));
+  report["coverage_series"] = heard.value("coverage_series", nlohmann::json::array());
+  report["wall_time_s"] = outcome.wall_time;
+  report["realtime_factor"] = outcome.wall_time > 0 ? sim_time / outcome.wall_time : 0.0;
+  report["merge"] = heard["merge"];
+  report["sim"] = {
+      {"ticks", sim_summary.value("ticks", 0)},
+      {"resent_ticks", sim_summary.value("resent_ticks", 0)},
+      {"dropped_participants", sim_summary.value("dropped_participants", nlohmann::json::array())},
+      {"exit_code", outcome.sim_exit}};
+  report["processes_ended_early"] = outcome.ended_early;
+  report["processes"] = outcome.processes;
+  report["messages"] = heard["messages"];
+  report["faults"] = heard["faults"];
+  report["robots"] = RobotReports(plan, sim_summary, heard);
+  AddTeamTotals(&report);
   report["channels"] = heard["channels"];
   report["foreign_messages"] = heard["foreign_messages"];
   if (!args.log_path.empty()) {
-    report["log"] = {{"path", args.log_path}, {"events", monitor.logged_events()}};
+    report["log"] = {{"path", args.log_path}, {"events", monitor->logged_events()}};
   }
-  monitor.WriteMaps((fs::path(out_dir) / "maps").string());
-  const std::string report_path = (fs::path(out_dir) / "report.json").string();
-  std::ofstream(report_path) << std::setw(2) << report << "\n";
-  WriteMarkdownReport(report, out_dir);
-  std::cout << "mrslam run: " << end_reason << " at t=" << sim_time << " s (" << std::fixed
-            << std::setprecision(1) << report["realtime_factor"].get<double>()
-            << "x real time); report: " << report_path << "\n";
+  return report;
+}
 
-  if (interrupted) return 130;
+int ExitCodeOf(const std::string& end_reason, const RunOutcome& outcome) {
+  if (outcome.interrupted) return 130;
   if (end_reason == "finished") return 0;
   if (end_reason == "time_limit") return 1;
-  std::cerr << "mrslam run: the simulator failed (exit code " << sim_exit << ")\n";
-  return sim_exit == kExitBadInput ? kExitBadInput : 1;
+  std::cerr << "mrslam run: the simulator failed (exit code " << outcome.sim_exit << ")\n";
+  return outcome.sim_exit == kExitBadInput ? kExitBadInput : 1;
+}
+
+void PrintRunHeader(const RunPlan& plan) {
+  std::cout << "mrslam run: scenario " << plan.scenario.name << ", seed " << plan.seed << ", "
+            << plan.robots.size() << " robot(s), controller " << plan.controller << "\n"
+            << "mrslam run: LCM URL " << plan.lcm_url << "  run id " << plan.run_id << "\n"
+            << "mrslam run: output in " << plan.out_dir << "\n"
+            << std::flush;
+}
+
+// The run with its sim here: the monitor listens, the processes run, the report is written.
+int RunWithSim(const RunArgs& args, const RunPlan& plan, RunProcesses* processes) {
+  PrintRunHeader(plan);
+  if (plan.lockstep) processes->expect.push_back(RunMonitor::kParticipantName);
+  RunMonitor monitor(MonitorConfig(plan));
+  if (!StartRecording(args, plan, &monitor)) return kExitBadInput;
+  RunOutcome outcome;
+  {
+    RunSupervisor supervisor(args, plan, processes, &monitor);
+    supervisor.InstallTickCallback();
+    monitor.Start();
+    if (!supervisor.Run(&outcome)) return 1;
+  }
+  // Let the last messages arrive before the summary is taken.
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  monitor.Stop();
+  std::string end_reason;
+  const nlohmann::json report = BuildReport(args, plan, outcome, &monitor, &end_reason);
+  monitor.WriteMaps((fs::path(plan.out_dir) / "maps").string());
+  const std::string report_path = (fs::path(plan.out_dir) / "report.json").string();
+  std::ofstream(report_path) << std::setw(2) << report << "\n";
+  WriteMarkdownReport(report, plan.out_dir);
+  std::cout << "mrslam run: " << end_reason << " at t=" << report["sim_time_s"].get<double>()
+            << " s (" << std::fixed << std::setprecision(1)
+            << report["realtime_factor"].get<double>() << "x real time); report: " << report_path
+            << "\n";
+  return ExitCodeOf(end_reason, outcome);
+}
+
+}  // namespace
+
+int RunScenario(const RunArgs& args, const std::string& bin_dir) {
+  RunPlan plan;
+  if (const int code = PlanRun(args, bin_dir, &plan); code != 0) return code;
+  RunProcesses processes = ListProcesses(args, bin_dir, plan);
+  if (!StartsHere(args, "sim")) {
+    std::cout << "mrslam run: " << processes.specs.size() << " process(es) of run " << plan.run_id
+              << " on " << plan.lcm_url << ", output in " << plan.out_dir << "\n"
+              << std::flush;
+    return RunShare(args, processes.specs, plan.lcm_url, plan.run_id, plan.out_dir);
+  }
+  return RunWithSim(args, plan, &processes);
 }
 
 }  // namespace mrslam::launcher
