@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/data_directory.h"
 #include "common/errors.h"
 #include "common/map_image.h"
 #include "sim/scenario/section.h"
@@ -94,6 +95,38 @@ std::vector<double> NumberList(const Section& s, const std::string& key, const Y
   return values;
 }
 
+// `data:REL` is REL in the data directory; any other relative path is relative to the
+// scenario file's folder.
+std::string ResolveLogPath(const std::string& file, const std::string& log) {
+  static const std::string kDataPrefix = "data:";
+  if (log.rfind(kDataPrefix, 0) == 0) {
+    return (fs::path(DataDirectory()) / log.substr(kDataPrefix.size())).string();
+  }
+  fs::path path = log;
+  if (path.is_relative()) path = fs::path(file).parent_path() / path;
+  return path.string();
+}
+
+// The keys of a log robot: log (required), from, to; pose and route belong to simulated
+// robots only.
+void ReadLogRobot(const std::string& file, Section* s, ScenarioRobot* spec) {
+  if (s->Raw("pose"))
+    s->Fail(s->Key("pose"), "no pose for a log robot (it starts where its log does)");
+  if (s->Raw("route")) s->Fail(s->Key("route"), "no route for a log robot");
+  const std::string log =
+      s->Required<std::string>("log", "a CARMEN log path (relative to the scenario, or data:REL)");
+  spec->log_path = ResolveLogPath(file, log);
+  if (!fs::is_regular_file(spec->log_path)) {
+    s->Fail(s->Key("log"), "a readable log file; '" + spec->log_path + "' does not exist");
+  }
+  s->Optional("from", &spec->log_from, "a number of seconds of the log");
+  s->Optional("to", &spec->log_to, "a number of seconds of the log");
+  CheckNonNegative(*s, "from", spec->log_from);
+  if (s->Raw("to") && !(spec->log_to > spec->log_from && std::isfinite(spec->log_to))) {
+    s->Fail(s->Key("to"), "a number of seconds after 'from'");
+  }
+}
+
 ScenarioRobot ReadRobotSpec(const std::string& file, size_t index, const YAML::Node& node) {
   const std::string prefix = "robots[" + std::to_string(index) + "]";
   Section s(file, prefix, node);
@@ -108,12 +141,17 @@ ScenarioRobot ReadRobotSpec(const std::string& file, size_t index, const YAML::N
            "(at most 32 characters; it becomes a channel name), got '" +
                spec.name + "'");
   }
+  s.Optional("start_delay", &spec.start_delay, "a number of seconds");
+  CheckNonNegative(s, "start_delay", spec.start_delay);
+  if (s.Raw("log")) {
+    ReadLogRobot(file, &s, &spec);
+    s.RejectUnknownKeys();
+    return spec;
+  }
   const YAML::Node pose = s.Raw("pose");
   if (!pose) s.Fail(s.Key("pose"), "[x, y, theta] (missing)");
   const auto p = NumberList(s, s.Key("pose"), pose, 3, "[x, y, theta] in metres and radians");
   spec.start = Rigid2(p[0], p[1], p[2]);
-  s.Optional("start_delay", &spec.start_delay, "a number of seconds");
-  CheckNonNegative(s, "start_delay", spec.start_delay);
   const YAML::Node route = s.Raw("route");
   if (route) {
     if (!route.IsSequence()) s.Fail(s.Key("route"), "a list of [x, y] points");
@@ -125,6 +163,52 @@ ScenarioRobot ReadRobotSpec(const std::string& file, size_t index, const YAML::N
   }
   s.RejectUnknownKeys();
   return spec;
+}
+
+// The floor plan: an image (PNG, PGM or ROS yaml) relative to the scenario file.
+void ReadFloorPlan(const std::string& path, const Section& top, const YAML::Node& plan_node,
+                   Scenario* scenario) {
+  if (!plan_node) {
+    top.Fail("floor_plan",
+             "{image: FILE, resolution: M} (missing; only a team of log robots goes without)");
+  }
+  Section plan(path, "floor_plan", plan_node);
+  const std::string image =
+      plan.Required<std::string>("image", "an image path (PNG, PGM or ROS yaml)");
+  MapImageOptions image_options;
+  plan.Optional("resolution", &image_options.resolution, "a number of metres per pixel");
+  double origin_x = 0.0, origin_y = 0.0;
+  plan.Optional("origin_x", &origin_x, "a number of metres");
+  plan.Optional("origin_y", &origin_y, "a number of metres");
+  plan.RejectUnknownKeys();
+  CheckPositive(plan, "resolution", image_options.resolution);
+  if (!std::isfinite(origin_x)) plan.Fail(plan.Key("origin_x"), "a finite number of metres");
+  if (!std::isfinite(origin_y)) plan.Fail(plan.Key("origin_y"), "a finite number of metres");
+  fs::path image_path = image;
+  if (image_path.is_relative()) image_path = fs::path(path).parent_path() / image_path;
+  scenario->floor_plan_path = image_path.string();
+  try {
+    LoadedMap loaded = LoadMapImage(scenario->floor_plan_path, image_options);
+    scenario->floor_plan = std::move(loaded.grid);
+  } catch (const InputError& e) {
+    throw InputError(path + ": key 'floor_plan.image': " + e.what());
+  }
+  if (scenario->floor_plan.empty()) plan.Fail("floor_plan.image", "a non-empty image");
+  const bool is_ros_yaml = image_path.extension() == ".yaml" || image_path.extension() == ".yml";
+  if (!is_ros_yaml) scenario->floor_plan.geometry.origin = Eigen::Vector2d(origin_x, origin_y);
+}
+
+// Whether every robot is a log robot; a team that mixes log robots and simulated ones is
+// refused, since the simulator and the log player cannot share the clock.
+bool CheckLogTeam(const Section& top, const YAML::Node& robots) {
+  size_t logs = 0;
+  for (const auto& robot : robots) logs += robot.IsMap() && robot["log"] ? 1 : 0;
+  if (logs != 0 && logs != robots.size()) {
+    top.Fail("robots",
+             "every robot simulated or every robot a log robot (with 'log:'); a "
+             "team that mixes them is not supported");
+  }
+  return logs != 0;
 }
 
 }  // namespace
@@ -170,6 +254,8 @@ std::string CheckStartPosition(const OccupancyGrid& floor_plan, const Eigen::Vec
   return "";
 }
 
+std::string DataDirectory() { return mrslam::DataDirectory(MRSLAM_DEFAULT_DATA_DIR); }
+
 Scenario LoadScenario(const std::string& path) {
   Scenario scenario;
   scenario.path = path;
@@ -189,40 +275,20 @@ Scenario LoadScenario(const std::string& path) {
   CheckPositive(top, "time_limit", scenario.time_limit);
   top.Optional("seed", &scenario.seed, "a non-negative integer");
 
-  // Floor plan.
+  const YAML::Node robots = top.Raw("robots");
+  if (!robots) top.Fail("robots", "a list of robots (missing)");
+  if (!robots.IsSequence() || robots.size() == 0) top.Fail("robots", "a non-empty list of robots");
+  const bool log_team = CheckLogTeam(top, robots);
   const YAML::Node plan_node = top.Raw("floor_plan");
-  if (!plan_node) top.Fail("floor_plan", "{image: FILE, resolution: M} (missing)");
-  Section plan(path, "floor_plan", plan_node);
-  const std::string image =
-      plan.Required<std::string>("image", "an image path (PNG, PGM or ROS yaml)");
-  MapImageOptions image_options;
-  plan.Optional("resolution", &image_options.resolution, "a number of metres per pixel");
-  double origin_x = 0.0, origin_y = 0.0;
-  plan.Optional("origin_x", &origin_x, "a number of metres");
-  plan.Optional("origin_y", &origin_y, "a number of metres");
-  plan.RejectUnknownKeys();
-  CheckPositive(plan, "resolution", image_options.resolution);
-  if (!std::isfinite(origin_x)) plan.Fail(plan.Key("origin_x"), "a finite number of metres");
-  if (!std::isfinite(origin_y)) plan.Fail(plan.Key("origin_y"), "a finite number of metres");
-  fs::path image_path = image;
-  if (image_path.is_relative()) image_path = fs::path(path).parent_path() / image_path;
-  scenario.floor_plan_path = image_path.string();
-  try {
-    LoadedMap loaded = LoadMapImage(scenario.floor_plan_path, image_options);
-    scenario.floor_plan = std::move(loaded.grid);
-  } catch (const InputError& e) {
-    throw InputError(path + ": key 'floor_plan.image': " + e.what());
-  }
-  if (scenario.floor_plan.empty()) plan.Fail("floor_plan.image", "a non-empty image");
-  const bool is_ros_yaml = image_path.extension() == ".yaml" || image_path.extension() == ".yml";
-  if (!is_ros_yaml) scenario.floor_plan.geometry.origin = Eigen::Vector2d(origin_x, origin_y);
+  if (plan_node || !log_team) ReadFloorPlan(path, top, plan_node, &scenario);
 
   ReadLaser(Section(path, "laser", top.Raw("laser")), &scenario.laser);
   ReadRobot(Section(path, "robot", top.Raw("robot")), &scenario.robot);
   ReadOdometryNoise(Section(path, "odometry_noise", top.Raw("odometry_noise")),
                     &scenario.odometry_noise);
   ReadSim(Section(path, "sim", top.Raw("sim")), &scenario.sim);
-  for (const char* owned : {"slam", "merge", "nav", "decide", "faults", "render", "launcher"}) {
+  for (const char* owned :
+       {"slam", "merge", "nav", "decide", "faults", "render", "launcher", "logplay"}) {
     const YAML::Node node = top.Raw(owned);
     if (node && !node.IsMap()) top.Fail(owned, "a mapping");
   }
@@ -233,11 +299,8 @@ Scenario LoadScenario(const std::string& path) {
   scenario.faults = top.Raw("faults");
   scenario.render = top.Raw("render");
   scenario.launcher = top.Raw("launcher");
+  scenario.logplay = top.Raw("logplay");
 
-  // Robots.
-  const YAML::Node robots = top.Raw("robots");
-  if (!robots) top.Fail("robots", "a list of robots (missing)");
-  if (!robots.IsSequence() || robots.size() == 0) top.Fail("robots", "a non-empty list of robots");
   std::set<std::string> names;
   for (size_t i = 0; i < robots.size(); ++i) {
     ScenarioRobot spec = ReadRobotSpec(path, i, robots[i]);
@@ -250,8 +313,9 @@ Scenario LoadScenario(const std::string& path) {
                         "compared case-insensitively, as channel names are upper case)");
     }
     const std::string problem =
-        CheckStartPosition(scenario.floor_plan, spec.start.translation(), scenario.robot.radius,
-                           scenario.sim.unknown_is_wall);
+        spec.is_log() ? ""
+                      : CheckStartPosition(scenario.floor_plan, spec.start.translation(),
+                                           scenario.robot.radius, scenario.sim.unknown_is_wall);
     if (!problem.empty()) {
       std::ostringstream expected;
       expected << "a start pose in free space; (" << spec.start.x() << ", " << spec.start.y()

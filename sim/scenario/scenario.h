@@ -57,6 +57,12 @@ struct ScenarioRobot {
   Rigid2 start;
   double start_delay = 0.0;            // s of simulation time
   std::vector<Eigen::Vector2d> route;  // scripted waypoints (benchmarks only)
+  // A log robot replays a stretch of a real laser log (mrslam-logplay) instead of being
+  // simulated; its start pose is the log's reference pose at the stretch's first scan.
+  std::string log_path;   // resolved; empty for a simulated robot
+  double log_from = 0.0;  // s of the log
+  double log_to = -1.0;   // s of the log; < 0: to the log's end
+  bool is_log() const { return !log_path.empty(); }
 };
 
 struct Scenario {
@@ -72,11 +78,18 @@ struct Scenario {
   OdometryNoiseSection odometry_noise;
   SimSection sim;
   // Sections that other processes own and validate themselves.
-  YAML::Node slam, merge, nav, decide, faults, render, launcher;
+  YAML::Node slam, merge, nav, decide, faults, render, launcher, logplay;
   // faults: and launcher: read by ParseFaults (sim/scenario/faults.h), so that every process
   // refuses a bad fault schedule the same way.
   FaultOptions fault_options;
+
+  // Every robot is a log robot: the run replays logs (no floor plan needed, no simulator).
+  bool log_robots() const { return !robots.empty() && robots.front().is_log(); }
 };
+
+// The folder of the real maps and logs: $MRSLAM_DATA_DIR, else the build's default (the
+// source tree's ../shared). A scenario's `log: data:logs/X` is read from DataDirectory()/logs/X.
+std::string DataDirectory();
 
 // Reads and validates a scenario. Throws InputError with "FILE: key 'K': expected ..." for a
 // missing key, wrong type, unknown key, duplicate or malformed robot name, a start pose inside

@@ -242,5 +242,77 @@ TEST_CASE("scenario: robots list must be a non-empty list of mappings") {
   CHECK(ErrorOf(dir, head + "robots: [Jade]\n").find("robots[0]") != std::string::npos);
 }
 
+// Log robots (issue 18): a scenario of robots that replay stretches of a real log.
+const char kLogTeam[] = R"(name: real
+robots:
+  - {name: Jade, log: run.log, from: 10, to: 70}
+  - {name: Luna, log: run.log, from: 40, start_delay: 15}
+)";
+
+TEST_CASE("scenario: log robots load without a floor plan, logs relative to the scenario") {
+  ScenarioDir dir;
+  dir.Write("FLASER\n", "run.log");
+  const Scenario s = LoadScenario(dir.Write(kLogTeam));
+  CHECK(s.log_robots());
+  CHECK(s.floor_plan.empty());
+  REQUIRE(s.robots.size() == 2);
+  CHECK(s.robots[0].is_log());
+  CHECK(fs::equivalent(s.robots[0].log_path, dir.dir() / "run.log"));
+  CHECK(s.robots[0].log_from == Approx(10.0));
+  CHECK(s.robots[0].log_to == Approx(70.0));
+  CHECK(s.robots[1].log_to < 0.0);  // to the log's end
+  CHECK(s.robots[1].start_delay == Approx(15.0));
+}
+
+TEST_CASE("scenario: a data: log path is read from MRSLAM_DATA_DIR") {
+  ScenarioDir dir;
+  fs::create_directories(dir.dir() / "data" / "logs");
+  std::ofstream(dir.dir() / "data" / "logs" / "x.log") << "FLASER\n";
+  const std::string old = std::getenv("MRSLAM_DATA_DIR") ? std::getenv("MRSLAM_DATA_DIR") : "";
+  setenv("MRSLAM_DATA_DIR", (dir.dir() / "data").c_str(), 1);
+  const Scenario s =
+      LoadScenario(dir.Write("name: real\nrobots:\n  - {name: Jade, log: data:logs/x.log}\n"));
+  CHECK(fs::equivalent(s.robots[0].log_path, dir.dir() / "data" / "logs" / "x.log"));
+  const std::string missing =
+      ErrorOf(dir, "name: real\nrobots:\n  - {name: Jade, log: data:logs/none.log}\n");
+  CHECK(missing.find("robots[0].log") != std::string::npos);
+  CHECK(missing.find("none.log") != std::string::npos);
+  if (old.empty()) {
+    unsetenv("MRSLAM_DATA_DIR");
+  } else {
+    setenv("MRSLAM_DATA_DIR", old.c_str(), 1);
+  }
+}
+
+TEST_CASE("scenario: malformed log robots are refused, naming the file and the key") {
+  ScenarioDir dir;
+  dir.Write("FLASER\n", "run.log");
+  const std::string head = "name: real\nrobots:\n  - {name: Jade, log: run.log";
+  const auto error = [&](const std::string& robot) { return ErrorOf(dir, head + robot + "}\n"); };
+  CHECK(error(", form: 3").find("robots[0].form") != std::string::npos);  // unknown key
+  CHECK(error(", pose: [1, 2, 0]").find("robots[0].pose") != std::string::npos);
+  CHECK(error(", route: [[1, 2]]").find("robots[0].route") != std::string::npos);
+  CHECK(error(", from: -1").find("robots[0].from") != std::string::npos);
+  CHECK(error(", from: abc").find("robots[0].from") != std::string::npos);
+  CHECK(error(", from: 20, to: 10").find("robots[0].to") != std::string::npos);
+  const std::string missing =
+      ErrorOf(dir, "name: real\nrobots:\n  - {name: Jade, log: missing.log}\n");
+  CHECK(missing.find("robots[0].log") != std::string::npos);
+  CHECK(missing.find("missing.log") != std::string::npos);
+  CHECK(ErrorOf(dir, "name: real\nrobots:\n  - {name: Jade, log: [a]}\n").find("robots[0].log") !=
+        std::string::npos);
+}
+
+TEST_CASE("scenario: a team mixing log and simulated robots is refused; only logs skip the plan") {
+  ScenarioDir dir;
+  dir.Write("FLASER\n", "run.log");
+  const std::string mixed =
+      "name: m\nfloor_plan: {image: plan.pgm, resolution: 0.05}\nrobots:\n"
+      "  - {name: Jade, pose: [2.0, 3.0, 0.0]}\n  - {name: Mars, log: run.log}\n";
+  CHECK(ErrorOf(dir, mixed).find("'robots'") != std::string::npos);
+  const std::string simulated = "name: sim\nrobots:\n  - {name: Jade, pose: [1, 1, 0]}\n";
+  CHECK(ErrorOf(dir, simulated).find("floor_plan") != std::string::npos);
+}
+
 }  // namespace
 }  // namespace mrslam::sim
