@@ -4,35 +4,25 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <fstream>
 #include <iostream>
-#include <mrslam/clock_ack_t.hpp>
-#include <mrslam/clock_tick_t.hpp>
 #include <mrslam/exploration_status_t.hpp>
-#include <mrslam/laser_scan_t.hpp>
-#include <mrslam/odometry_t.hpp>
-#include <mrslam/participant_t.hpp>
 #include <mrslam/robot_status_t.hpp>
 #include <mrslam/velocity_cmd_t.hpp>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <thread>
 
 #include "common/errors.h"
 #include "lcmio/channels.h"
 #include "lcmio/node.h"
-#include "sim/clock/lockstep_barrier.h"
+#include "sim/app/clock_server.h"
+#include "sim/app/sensor_publisher.h"
 #include "sim/scenario/scenario.h"
 #include "sim/world/controllers.h"
 #include "sim/world/world.h"
 
 namespace mrslam::sim {
 namespace {
-
-double WallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 WorldOptions WorldOptionsFrom(const Scenario& s) {
   WorldOptions o;
@@ -80,7 +70,8 @@ class SimProcess {
         scenario_(std::move(scenario)),
         world_(scenario_.floor_plan, MakeSpecs(scenario_), WorldOptionsFrom(scenario_)),
         node_(MakeNodeOptions(args)),
-        barrier_({scenario_.sim.participant_timeout}) {
+        clock_(MakeClockOptions(args_, scenario_), &node_),
+        publisher_(RobotNames(scenario_), &node_) {
     for (int i = 0; i < world_.num_robots(); ++i) {
       const RobotSpec& spec = world_.spec(i);
       const auto& route = scenario_.robots[i].route;
@@ -95,29 +86,6 @@ class SimProcess {
             world_.SetCommandUtime(i, cmd.linear, cmd.angular, cmd.utime);
           });
     }
-    node_.Subscribe<mrslam::participant_t>(
-        lcmio::kParticipantsChannel, [this](const mrslam::participant_t& p) {
-          if (p.kind == mrslam::participant_t::KIND_HELLO) {
-            if (barrier_.Hello(p.participant, WallSeconds())) {
-              std::cerr << "sim: participant " << p.participant << " joined\n";
-            }
-          } else if (p.kind == mrslam::participant_t::KIND_BYE) {
-            const auto present = barrier_.Participants();
-            const bool known =
-                std::find(present.begin(), present.end(), p.participant) != present.end() ||
-                std::find(args_.expect.begin(), args_.expect.end(), p.participant) !=
-                    args_.expect.end();
-            barrier_.Bye(p.participant);
-            // An expected participant that left (or whose process died) is not waited for.
-            args_.expect.erase(std::remove(args_.expect.begin(), args_.expect.end(), p.participant),
-                               args_.expect.end());
-            if (known) std::cerr << "sim: participant " << p.participant << " left\n";
-          }
-        });
-    node_.Subscribe<mrslam::clock_ack_t>(lcmio::kClockAckChannel,
-                                         [this](const mrslam::clock_ack_t& ack) {
-                                           barrier_.Ack(ack.participant, ack.tick, WallSeconds());
-                                         });
     node_.Subscribe<mrslam::exploration_status_t>(
         lcmio::kExplorationStatusChannel, [this](const mrslam::exploration_status_t& status) {
           if (status.finished) exploration_finished_ = true;
@@ -126,33 +94,19 @@ class SimProcess {
 
   int Run() {
     lcmio::InstallStopSignalHandlers();
-    const bool lockstep = args_.realtime_factor <= 0.0;
-    // Wait for every expected process in both modes, so that none misses the start.
-    if (!WaitForExpected()) return Finish("interrupted", 130);
+    if (!clock_.WaitForExpected()) return Finish("interrupted", 130);
     const int64_t period_us = static_cast<int64_t>(std::llround(scenario_.sim.tick_period * 1e6));
     const int64_t limit_us = static_cast<int64_t>(std::llround(time_limit() * 1e6));
-    const double wall_start = WallSeconds();
     SensorOutput output;
     for (int64_t tick = 0;; ++tick) {
       const int64_t utime = tick * period_us;
       output.clear();
       world_.AdvanceTo(utime, &output);
-      Publish(output);
+      publisher_.Publish(output);
+      Remember(output);
       RunBuiltInControllers(output, utime);
       PublishBuiltInStatus(utime);
-      if (lockstep) {
-        if (!AwaitAcks(tick, utime, period_us)) return Finish("interrupted", 130);
-      } else {
-        PublishTick(tick, utime, period_us, false);
-        const double due = wall_start + utime * 1e-6 / args_.realtime_factor;
-        while (WallSeconds() < due) {
-          if (!node_.SpinOnce(std::max(1, static_cast<int>((due - WallSeconds()) * 1000)))) {
-            return Finish("interrupted", 130);
-          }
-        }
-        while (node_.lcm().handleTimeout(0) > 0) {
-        }
-      }
+      if (!clock_.CompleteTick(tick, utime)) return Finish("interrupted", 130);
       ticks_ = tick + 1;
       if (exploration_finished_) return Finish("finished", 0);
       if (utime >= limit_us) return Finish("time_limit", 0);
@@ -178,61 +132,27 @@ class SimProcess {
     o.lockstep = false;  // the sim is the clock, not a participant
     return o;
   }
+  static ClockServerOptions MakeClockOptions(const SimArgs& args, const Scenario& s) {
+    ClockServerOptions o;
+    o.owner = "sim";
+    o.participant_timeout_s = s.sim.participant_timeout;
+    o.startup_timeout_s = s.sim.startup_timeout;
+    o.realtime_factor = args.realtime_factor;
+    o.period_us = static_cast<int64_t>(std::llround(s.sim.tick_period * 1e6));
+    o.expect = args.expect;
+    return o;
+  }
+  static std::vector<std::string> RobotNames(const Scenario& s) {
+    std::vector<std::string> names;
+    for (const auto& r : s.robots) names.push_back(r.name);
+    return names;
+  }
   double time_limit() const { return args_.time_limit.value_or(scenario_.time_limit); }
 
-  bool WaitForExpected() {
-    const double deadline = WallSeconds() + scenario_.sim.startup_timeout;
-    while (WallSeconds() < deadline) {
-      bool all = true;
-      const auto present = barrier_.Participants();
-      for (const auto& name : args_.expect) {
-        all = all && std::find(present.begin(), present.end(), name) != present.end();
-      }
-      if (all) return true;
-      if (!node_.SpinOnce(50)) return false;
-    }
-    std::cerr << "sim: not every expected participant said hello within "
-              << scenario_.sim.startup_timeout << " s; starting with those present\n";
-    return true;
-  }
-
-  // Odometry and ground truth share the wire type and the fields.
-  template <typename Reading>
-  mrslam::odometry_t OdometryMessage(const Reading& reading) const {
-    mrslam::odometry_t msg{};
-    msg.utime = reading.utime;
-    msg.robot = world_.spec(reading.robot).name;
-    msg.x = reading.pose.x();
-    msg.y = reading.pose.y();
-    msg.theta = reading.pose.angle();
-    msg.linear_velocity = reading.linear_velocity;
-    msg.angular_velocity = reading.angular_velocity;
-    return msg;
-  }
-
-  void Publish(const SensorOutput& output) {
-    for (const auto& odom : output.odometry) {
-      mrslam::odometry_t msg = OdometryMessage(odom);
-      node_.Publish(lcmio::OdomChannel(msg.robot), &msg);
-    }
-    for (const auto& truth : output.ground_truth) {
-      mrslam::odometry_t msg = OdometryMessage(truth);
-      node_.Publish(lcmio::GroundTruthChannel(msg.robot), &msg);
-      last_truth_[truth.robot] = truth.pose;
-    }
-    for (const auto& scan : output.scans) {
-      mrslam::laser_scan_t msg{};
-      msg.utime = scan.utime;
-      msg.robot = world_.spec(scan.robot).name;
-      msg.angle_min = scan.angle_min;
-      msg.angle_increment = scan.angle_increment;
-      msg.range_min = scan.range_min;
-      msg.range_max = scan.range_max;
-      msg.num_ranges = static_cast<int32_t>(scan.ranges.size());
-      msg.ranges = scan.ranges;
-      node_.Publish(lcmio::ScanChannel(msg.robot), &msg);
-      last_scan_[scan.robot] = scan;
-    }
+  // The built-in controllers drive from the latest scan and true pose.
+  void Remember(const SensorOutput& output) {
+    for (const auto& truth : output.ground_truth) last_truth_[truth.robot] = truth.pose;
+    for (const auto& scan : output.scans) last_scan_[scan.robot] = scan;
   }
 
   void RunBuiltInControllers(const SensorOutput&, int64_t utime) {
@@ -276,42 +196,6 @@ class SimProcess {
     }
   }
 
-  void PublishTick(int64_t tick, int64_t utime, int64_t period_us, bool lockstep) {
-    mrslam::clock_tick_t msg{};
-    msg.utime = utime;
-    msg.tick = tick;
-    msg.period_us = period_us;
-    msg.lockstep = lockstep;
-    msg.participants = barrier_.Participants();
-    msg.num_participants = static_cast<int32_t>(msg.participants.size());
-    node_.Publish(lcmio::kClockChannel, &msg);
-  }
-
-  // Publishes the tick and waits until every participant has acknowledged it. The tick is
-  // published again every resend period, so a lost tick or ack only costs time.
-  bool AwaitAcks(int64_t tick, int64_t utime, int64_t period_us) {
-    constexpr double kResendPeriodS = 0.25;
-    barrier_.OpenTick(tick, WallSeconds());
-    PublishTick(tick, utime, period_us, true);
-    double last_sent = WallSeconds();
-    while (!barrier_.Ready()) {
-      if (!node_.SpinOnce(5)) return false;
-      const double now = WallSeconds();
-      for (const auto& name : barrier_.DropSilent(now)) {
-        std::cerr << "sim: participant " << name << " silent for more than "
-                  << scenario_.sim.participant_timeout << " s at t=" << utime * 1e-6
-                  << " s; dropped from the lockstep clock\n";
-        dropped_.push_back(name);
-      }
-      if (!barrier_.Ready() && now - last_sent > kResendPeriodS) {
-        PublishTick(tick, utime, period_us, true);
-        ++resent_ticks_;
-        last_sent = now;
-      }
-    }
-    return true;
-  }
-
   int Finish(const std::string& reason, int code) {
     const double sim_time = world_.time_s();
     std::cerr << "sim: run ended (" << reason << ") at t=" << sim_time << " s after " << ticks_
@@ -321,8 +205,8 @@ class SimProcess {
       summary["end_reason"] = reason;
       summary["sim_time_s"] = sim_time;
       summary["ticks"] = ticks_;
-      summary["resent_ticks"] = resent_ticks_;
-      summary["dropped_participants"] = dropped_;
+      summary["resent_ticks"] = clock_.resent_ticks();
+      summary["dropped_participants"] = clock_.dropped();
       summary["foreign_messages"] = node_.counters().foreign_run;
       summary["decode_errors"] = node_.counters().decode_errors;
       summary["wrong_robot_messages"] = node_.counters().wrong_robot;
@@ -350,15 +234,14 @@ class SimProcess {
   Scenario scenario_;
   World world_;
   lcmio::Node node_;
-  LockstepBarrier barrier_;
+  ClockServer clock_;
+  SensorPublisher publisher_;
   std::map<int, Wanderer> wanderers_;
   std::map<int, RouteFollower> route_followers_;
   std::map<int, LaserScan> last_scan_;
   std::map<int, Rigid2> last_truth_;
-  std::vector<std::string> dropped_;
   bool exploration_finished_ = false;
   int64_t ticks_ = 0;
-  int64_t resent_ticks_ = 0;
 };
 
 }  // namespace
@@ -384,6 +267,10 @@ int main(int argc, char** argv) {
 
   try {
     sim::Scenario scenario = sim::LoadScenario(args.scenario_path);
+    if (scenario.log_robots()) {
+      throw InputError(args.scenario_path +
+                       ": key 'robots': log robots are played by mrslam-logplay, not simulated");
+    }
     if (args.seed) scenario.seed = *args.seed;
     sim::SimProcess process(args, std::move(scenario));
     return process.Run();
