@@ -9,11 +9,16 @@ PACKAGES="
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless
   catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev zlib1g-dev
   iproute2 util-linux
+  openjdk-17-jre libjchart2d-java libzstd-jni-java xvfb xauth fonts-dejavu-core
   clang-14 libclang-rt-14-dev llvm-14
 "
 # clang-14 + libclang-rt-14-dev: libFuzzer, ASan and UBSan for scripts/sanitize-test;
 # llvm-14: its llvm-symbolizer, without which sanitizer reports carry no file:line.
 # zlib1g-dev: datasets/ reads the gzip-compressed CARMEN laser logs.
+# openjdk-17-jre (the JRE with the X11 toolkit), libjchart2d-java and fonts-dejavu-core:
+# `mrslam spy` runs lcm-spy, a Swing window whose classpath needs jchart2d.jar;
+# libzstd-jni-java: its map plugin decodes the zstd grids; xvfb + xauth: xvfb-run gives
+# lcm-spy a display on a machine without one (its ctest takes a screenshot under Xvfb).
 
 missing=""
 for pkg in $PACKAGES; do
