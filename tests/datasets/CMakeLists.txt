@@ -9,3 +9,7 @@ mrslam_add_catch_test(datasets_tests datasets
 # The log player of `mrslam run` on log robots (mrslam-logplay's library).
 mrslam_add_catch_test(datasets_log_player_test datasets SOURCES log_player_test.cc
   LIBS mrslam::datasets_play)
+
+# The log player of `mrslam run` on log robots (mrslam-logplay's library).
+mrslam_add_catch_test(datasets_log_player_test datasets SOURCES log_player_test.cc
+  LIBS mrslam::datasets_play)
