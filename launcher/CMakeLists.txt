@@ -5,6 +5,7 @@ add_library(mrslam_launcher process_group.cc run_monitor.cc run_evaluator.cc run
 target_include_directories(mrslam_launcher PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mrslam_launcher PUBLIC mrslam::scenario mrslam::sim_clock mrslam::lcmio
   nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads ${OpenCV_LIBS})
+target_link_libraries(mrslam_launcher PUBLIC mrslam::datasets_play)  # log robots in mrslam run
 
 add_executable(mrslam main.cc)
 target_link_libraries(mrslam PRIVATE mrslam_launcher)

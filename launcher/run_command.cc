@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "common/errors.h"
+#include "datasets/log_team.h"
 #include "launcher/fault_schedule.h"
 #include "launcher/process_group.h"
 #include "launcher/report_writer.h"
@@ -218,7 +219,8 @@ std::string JoinComma(const std::vector<std::string>& items) {
 // Validates the scenario here too, so that bad input exits 2 before anything starts.
 int LoadRunScenario(const RunArgs& args, sim::Scenario* scenario) {
   try {
-    *scenario = sim::LoadScenario(args.scenario_path);
+    // With log robots, their start poses and (without a floor plan) the reference map too.
+    *scenario = datasets::LoadScenarioWithLogs(args.scenario_path);
   } catch (const InputError& e) {
     std::cerr << "mrslam run: " << e.what() << "\n";
     return kExitBadInput;
@@ -289,7 +291,11 @@ int PlanRun(const RunArgs& args, const std::string& bin_dir, RunPlan* plan) {
   const int64_t random_id = static_cast<int64_t>(rng() >> 1);
   plan->run_id = args.run_id.value_or(random_id);
   plan->lcm_url = ChooseLcmUrl(args, rng);
-  if (!ChooseController(args, bin_dir, &plan->controller)) return kExitBadInput;
+  if (scenario.log_robots()) {
+    plan->controller = "log";  // the logs drive: no nav, no decide
+  } else if (!ChooseController(args, bin_dir, &plan->controller)) {
+    return kExitBadInput;
+  }
   for (const auto& r : scenario.robots) plan->robots.push_back(r.name);
   plan->scenario_abs = fs::absolute(args.scenario_path);
   plan->summary_path = (fs::path(plan->out_dir) / "logs" / "sim_summary.json").string();
@@ -372,11 +378,13 @@ void AddTeamProcesses(const RunArgs& args, const std::string& bin_dir, const Run
   }
 }
 
-// The sim's command line; its --expect is added once every participant is known.
+// The command line of the clock's owner: mrslam-sim, or mrslam-logplay for log robots. Its
+// --expect is added once every participant is known.
 std::vector<std::string> SimArgv(const RunArgs& args, const std::string& bin_dir,
                                  const RunPlan& plan) {
+  const std::string program = plan.scenario.log_robots() ? "mrslam-logplay" : "mrslam-sim";
   std::vector<std::string> argv = {
-      bin_dir + "/mrslam-sim", plan.scenario_abs.string(), "--seed=" + std::to_string(plan.seed),
+      bin_dir + "/" + program, plan.scenario_abs.string(), "--seed=" + std::to_string(plan.seed),
       "--time-limit=" + std::to_string(plan.time_limit), "--summary=" + plan.summary_path};
   if (plan.controller == "wander") argv.push_back("--controller=wander");
   if (args.realtime) argv.push_back("--realtime=" + std::to_string(*args.realtime));

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "common/errors.h"
+#include "datasets/log_team.h"
 #include "lcmio/channels.h"
 #include "lcmio/grid_message.h"
 #include "lcmio/node.h"
@@ -301,7 +302,8 @@ int main(int argc, char** argv) {
   mrslam::lcmio::AddNodeOptions(app, &node_options);
   CLI11_PARSE(app, argc, argv);
   try {
-    const mrslam::sim::Scenario scenario = mrslam::sim::LoadScenario(scenario_path);
+    // Log robots: their starts from the logs, the reference map as the floor plan.
+    const mrslam::sim::Scenario scenario = mrslam::datasets::LoadScenarioWithLogs(scenario_path);
     mrslam::render::ReadRenderSection(scenario, &options);
     if (every) options.every_s = *every;
     if (video) options.video = true;

@@ -17,3 +17,11 @@ if(TARGET mrslam-slam AND TARGET mrslam-nav AND TARGET mrslam-decide AND TARGET 
     add_dependencies(${test} mrslam mrslam-sim mrslam-slam mrslam-nav mrslam-decide mrslam-merge)
   endforeach()
 endif()
+
+# Log robots (issue 18): mrslam-logplay in place of the sim, on the real Intel log (skipped
+# without the data directory).
+if(TARGET mrslam-logplay AND TARGET mrslam-slam AND TARGET mrslam-merge)
+  mrslam_add_catch_test(e2e_log_robots_test e2e SOURCES log_robots_test.cc
+    LIBS nlohmann_json::nlohmann_json mrslam::datasets NETNS)
+  add_dependencies(e2e_log_robots_test mrslam mrslam-logplay mrslam-slam mrslam-merge)
+endif()
