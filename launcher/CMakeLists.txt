@@ -1,10 +1,12 @@
 add_library(mrslam_launcher process_group.cc run_monitor.cc run_evaluator.cc run_command.cc
   fault_schedule.cc
   monitor_command.cc inject_command.cc
-  spy_command.cc replay_command.cc report_writer.cc experiment_command.cc log_maps.cc)
+  spy_command.cc replay_command.cc report_writer.cc experiment_command.cc log_maps.cc
+  slam_command.cc)
 target_include_directories(mrslam_launcher PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mrslam_launcher PUBLIC mrslam::scenario mrslam::sim_clock mrslam::lcmio
   nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads ${OpenCV_LIBS})
+target_link_libraries(mrslam_launcher PUBLIC mrslam::datasets)  # mrslam slam
 target_link_libraries(mrslam_launcher PUBLIC mrslam::datasets_play)  # log robots in mrslam run
 
 add_executable(mrslam main.cc)

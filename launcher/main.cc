@@ -12,6 +12,7 @@
 #include "launcher/monitor_command.h"
 #include "launcher/replay_command.h"
 #include "launcher/run_command.h"
+#include "launcher/slam_command.h"
 #include "launcher/spy_command.h"
 #ifdef MRSLAM_HAVE_MERGE_CLI
 #include "merge/merge_command.h"
@@ -65,6 +66,9 @@ int main(int argc, char** argv) {
   CLI::App* inject =
       app.add_subcommand("inject", "Publish corrupt messages on every channel of a run");
   mrslam::launcher::AddInjectOptions(inject, &inject_args);
+  mrslam::launcher::SlamArgs slam_args;
+  CLI::App* slam = app.add_subcommand("slam", "Run the SLAM offline on a CARMEN laser log");
+  mrslam::launcher::AddSlamOptions(slam, &slam_args);
   app.footer(
       "Also: mrslam merge A B [--method paper|akaze|orb] [--json] [--out merged.png]\n"
       "      mrslam merge --log FILE --robots A,B [--at T] [--method ...] [--json] [--out ...]");
@@ -81,5 +85,6 @@ int main(int argc, char** argv) {
     return mrslam::launcher::RunExperimentCommand(experiment_args, BinaryDir());
   if (inject->parsed()) return mrslam::launcher::RunInjectCommand(inject_args);
   if (spy->parsed()) return mrslam::launcher::RunSpyCommand(spy_args, BinaryDir());
+  if (slam->parsed()) return mrslam::launcher::RunSlamCommand(slam_args);
   return 2;
 }

@@ -1,0 +1,104 @@
+#include "launcher/slam_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "common/errors.h"
+#include "datasets/carmen_log.h"
+#include "datasets/offline_outputs.h"
+#include "datasets/offline_slam.h"
+
+namespace mrslam::launcher {
+namespace {
+
+nlohmann::json FiguresJson(const datasets::CarmenLog& log, const datasets::OfflineSlamFigures& f) {
+  return {{"log", log.path},
+          {"scans", f.scans},
+          {"times_from_order", log.times_from_order},
+          {"has_real_odometry", log.has_real_odometry},
+          {"no_return_range_m", log.no_return_range},
+          {"ate_rmse_m", f.ate.rmse},
+          {"ate_max_m", f.ate.max},
+          {"online_ate_rmse_m", f.online_ate.rmse},
+          {"rpe_1m",
+           {{"translation_m", f.rpe_1m.translation},
+            {"rotation_rad", f.rpe_1m.rotation},
+            {"pairs", f.rpe_1m.pairs}}},
+          {"rpe_10m",
+           {{"translation_m", f.rpe_10m.translation},
+            {"translation_percent", f.rpe_10m_percent},
+            {"rotation_rad", f.rpe_10m.rotation},
+            {"pairs", f.rpe_10m.pairs}}},
+          {"ms_per_scan", {{"median", f.ms_median}, {"p95", f.ms_p95}}},
+          {"wall_agreement", f.wall_agreement},
+          {"loop_closures", f.loop_closures},
+          {"map_updates", f.map_updates},
+          {"rejected_matches", f.rejected}};
+}
+
+void PrintSummary(const datasets::OfflineSlamFigures& f) {
+  std::printf(
+      "%d scans | ATE %.3f m | RPE 1 m %.3f m %.4f rad | RPE 10 m %.3f m (%.2f %%) %.4f rad | "
+      "walls %.1f %% | %.2f ms median, %.2f ms p95 per scan\n",
+      f.scans, f.ate.rmse, f.rpe_1m.translation, f.rpe_1m.rotation, f.rpe_10m.translation,
+      f.rpe_10m_percent, f.rpe_10m.rotation, 100.0 * f.wall_agreement, f.ms_median, f.ms_p95);
+}
+
+}  // namespace
+
+void AddSlamOptions(CLI::App* command, SlamArgs* args) {
+  command->add_option("log", args->log_path, "CARMEN log (gzip or plain)")->required();
+  command->add_option("--from", args->from, "start, s since the log's first scan");
+  command->add_option("--to", args->to, "end, s since the log's first scan (< 0: the end)");
+  command->add_option("--seed", args->seed, "seed of the odometry drift");
+  command
+      ->add_option("--odometry-noise", args->odometry_noise,
+                   "fractions of x, y and angle motion (Stage's odom_error; 0,0,0: none)")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--out", args->out_dir,
+                      "write map.pgm/yaml, trajectory.tum, reference.tum, final.png here");
+  command->add_flag("--json", args->json, "print the figures as JSON");
+}
+
+int RunSlamCommand(const SlamArgs& args) {
+  datasets::CarmenLog log;
+  std::vector<datasets::LogScan> scans;
+  try {
+    log = datasets::ReadCarmenLog(args.log_path);
+    scans = datasets::SelectStretch(log, args.from, args.to);
+  } catch (const InputError& e) {
+    std::cerr << "mrslam slam: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (scans.empty()) {
+    std::cerr << "mrslam slam: " << args.log_path << ": no scans between --from and --to\n";
+    return kExitBadInput;
+  }
+  datasets::OfflineSlamOptions options;
+  options.odometry.seed = args.seed;
+  options.odometry.noise.error_x = args.odometry_noise[0];
+  options.odometry.noise.error_y = args.odometry_noise[1];
+  options.odometry.noise.error_angle = args.odometry_noise[2];
+  const datasets::OfflineSlamRun run =
+      datasets::RunOfflineSlam(scans, log.has_real_odometry, options);
+  const datasets::OfflineSlamFigures figures = datasets::EvaluateOfflineSlam(run, options);
+  if (!args.out_dir.empty()) {
+    try {
+      datasets::WriteOfflineOutputs(args.out_dir, run);
+    } catch (const std::exception& e) {
+      std::cerr << "mrslam slam: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  if (args.json) {
+    std::cout << FiguresJson(log, figures).dump(2) << "\n";
+  } else {
+    PrintSummary(figures);
+  }
+  return 0;
+}
+
+}  // namespace mrslam::launcher
