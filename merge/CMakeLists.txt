@@ -11,6 +11,8 @@ add_library(mrslam_merge
   multi_map_merger.cc
   online_merger.cc
   paper_matcher.cc
+  staged_matcher.cc
+  structural_walls.cc
   transform_hysteresis.cc)
 target_include_directories(mrslam_merge PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mrslam_merge PUBLIC mrslam::common Eigen3::Eigen PRIVATE ${OpenCV_LIBS})

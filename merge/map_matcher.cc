@@ -8,6 +8,7 @@
 #include "common/errors.h"
 #include "merge/feature_matcher.h"
 #include "merge/paper_matcher.h"
+#include "merge/staged_matcher.h"
 
 namespace mrslam {
 namespace merge {
@@ -49,7 +50,10 @@ const char* RejectReasonName(RejectReason reason) {
 }
 
 std::unique_ptr<MapMatcher> CreateMatcher(const std::string& method) {
-  if (method == "paper") return std::make_unique<PaperMatcher>(PaperMatcherOptions(), "paper");
+  if (method == "paper") return std::make_unique<StagedMatcher>(StagedMatcherOptions(), "paper");
+  if (method == "paper-first") {
+    return std::make_unique<PaperMatcher>(PaperMatcherOptions(), "paper-first");
+  }
   if (method == "paper-exact") {
     return std::make_unique<PaperMatcher>(PaperMatcherOptions::PaperExact(), "paper-exact");
   }

@@ -39,11 +39,14 @@ struct MergeResult {
   int candidates = 0;
   int overlap_cells = 0;        // sampled cells known in both maps
   double wall_agreement = 0.0;  // fraction of walls landing on walls (consistency check)
-  double confidence = 0.0;      // feature baseline only
-  double time_ms = 0.0;         // the estimation alone, wall clock
-  double cpu_ms = 0.0;          // the same, CPU time of the calling thread
-  // Paper matcher only: CPU ms of detection, description, candidates, RANSAC, verification.
-  double stage_ms[5] = {0, 0, 0, 0, 0};
+  // The stage whose estimate this is: "paper" (or the matcher's name) or "fallback".
+  std::string stage;
+  double confidence = 0.0;  // feature baseline only
+  double time_ms = 0.0;     // the estimation alone, wall clock
+  double cpu_ms = 0.0;      // the same, CPU time of the calling thread
+  // Paper matcher only: CPU ms of detection, description, candidates, RANSAC, verification,
+  // and of the fallback stage (0 when it did not run).
+  double stage_ms[6] = {0, 0, 0, 0, 0, 0};
 };
 
 // CPU time of the calling thread in ms (wall time misleads on a shared machine).
@@ -57,8 +60,9 @@ class MapMatcher {
   virtual MergeResult Match(const OccupancyGrid& a, const OccupancyGrid& b) const = 0;
 };
 
-// "paper" (the default options), "paper-exact" (the paper's configuration, no improvements),
-// "akaze" or "orb". Throws std::invalid_argument on another name.
+// "paper" (the default: the paper's pipeline with its improvements, then the fallback stage
+// where it rejects), "paper-first" (the first stage alone), "paper-exact" (the paper's
+// configuration, no improvements), "akaze" or "orb". Throws std::invalid_argument on another name.
 std::unique_ptr<MapMatcher> CreateMatcher(const std::string& method);
 
 // A pairwise estimate between grids of any resolutions and origins: the coarser grid is

@@ -53,8 +53,8 @@ int RunMergeCommand(int argc, char** argv) {
   bool json = false;
   app.add_option("A", path_a, "reference map image (PGM/PNG or ROS yaml)")->required();
   app.add_option("B", path_b, "map image to place into A")->required();
-  app.add_option("--method", method, "paper, paper-exact, akaze or orb")
-      ->check(CLI::IsMember({"paper", "paper-exact", "akaze", "orb"}));
+  app.add_option("--method", method, "paper, paper-first, paper-exact, akaze or orb")
+      ->check(CLI::IsMember({"paper", "paper-first", "paper-exact", "akaze", "orb"}));
   app.add_flag("--json", json, "print one JSON object on stdout");
   app.add_option("--out", out_path, "write the merged map image (when accepted)");
   try {
@@ -90,6 +90,11 @@ int RunMergeCommand(int argc, char** argv) {
       j["wall_agreement"] = r.wall_agreement;
       j["inliers"] = r.inliers;
       j["time_ms"] = r.time_ms;
+      // Which stage decided, and each stage's CPU ms (the fallback's is 0 when it did not run).
+      if (!r.stage.empty()) j["stage"] = r.stage;
+      j["stage_cpu_ms"] = {{"detect", r.stage_ms[0]},     {"describe", r.stage_ms[1]},
+                           {"candidates", r.stage_ms[2]}, {"ransac", r.stage_ms[3]},
+                           {"verify", r.stage_ms[4]},     {"fallback", r.stage_ms[5]}};
       if (!r.accepted) j["reason"] = reason;
       std::cout << j.dump() << std::endl;
     } else {

@@ -17,7 +17,9 @@ namespace mrslam {
 namespace merge {
 
 struct OnlineMergerOptions {
-  std::string method = "paper";
+  // The first stage alone: the fallback stage is not yet judged on live runs (the look-alike
+  // rooms and separate-building e2e cases).
+  std::string method = "paper-first";
   // Schedule: Algorithm 1 reruns when at least this much simulation time has passed since
   // the last run and some robot's map has changed since then (at least
   // min_changed_cells cells, so a map republished unchanged costs nothing).

@@ -326,6 +326,15 @@ class PairJudge {
       dist_b_ = DistanceField(
           b, std::max(1, static_cast<int>(std::ceil(options.consistency.wall_tolerance))));
     }
+    check_bx_ = wall_bx_;
+    check_by_ = wall_by_;
+    check_ax_ = wall_ax_;
+    check_ay_ = wall_ay_;
+    if (options.consistency.enabled && options.consistency.structural_walls_only) {
+      const StructuralWalls structural(options.consistency.structural);
+      structural.Filter(b, &check_bx_, &check_by_);
+      structural.Filter(a, &check_ax_, &check_ay_);
+    }
   }
 
   Pose Refine(const Pose& pose) const {
@@ -354,14 +363,15 @@ class PairJudge {
     }
     if (!r->accepted || !options_.consistency.enabled) return;
     const OverlapConsistencyOptions& co = options_.consistency;
-    const WallCheck ab = CheckWalls(wall_bx_, wall_by_, a_, dist_a_, pose, co.wall_tolerance);
+    const WallCheck ab = CheckWalls(check_bx_, check_by_, a_, dist_a_, pose, co.wall_tolerance);
     WallCheck check = ab;
     r->wall_agreement = ab.Agreement();
     if (co.symmetric) {
       const Pose inv = Pose::FromAngle(-pose.theta, 0, 0);
       const Pose inverse =
           Pose::FromAngle(-pose.theta, -inv.X(pose.tx, pose.ty), -inv.Y(pose.tx, pose.ty));
-      const WallCheck ba = CheckWalls(wall_ax_, wall_ay_, b_, dist_b_, inverse, co.wall_tolerance);
+      const WallCheck ba =
+          CheckWalls(check_ax_, check_ay_, b_, dist_b_, inverse, co.wall_tolerance);
       if (ba.Agreement() < r->wall_agreement) {
         r->wall_agreement = ba.Agreement();
         check = ba;
@@ -392,6 +402,7 @@ class PairJudge {
   const PaperMatcherOptions& options_;
   SampledCells samples_;
   std::vector<float> wall_bx_, wall_by_, wall_ax_, wall_ay_;
+  std::vector<float> check_bx_, check_by_, check_ax_, check_ay_;  // the walls checked
   DistanceField dist_a_, dist_b_;
 };
 

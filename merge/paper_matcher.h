@@ -6,6 +6,7 @@
 #include "merge/corner_detector.h"
 #include "merge/cylindrical_descriptor.h"
 #include "merge/map_matcher.h"
+#include "merge/structural_walls.h"
 
 namespace mrslam {
 namespace merge {
@@ -38,6 +39,10 @@ struct OverlapConsistencyOptions {
   double min_wall_agreement = 0.8;
   int min_agreeing_walls = 60;  // agreeing wall cells
   bool symmetric = true;        // check A's walls in B too
+  // Fallback stage: only walls on long straight walls are checked, so that furniture moved
+  // between two mappings of a floor does not count against a correct transform.
+  bool structural_walls_only = false;
+  StructuralWallOptions structural;
 };
 
 struct PaperMatcherOptions {

@@ -157,8 +157,8 @@ int main(int argc, char** argv) {
   lcmio::NodeOptions node_options;
   node_options.name = "merge";
   app.add_option("--robots", robots_arg, "robot names, comma-separated")->required();
-  app.add_option("--method", options.method, "paper, paper-exact, akaze or orb")
-      ->check(CLI::IsMember({"paper", "paper-exact", "akaze", "orb"}));
+  app.add_option("--method", options.method, "paper, paper-first, paper-exact, akaze or orb")
+      ->check(CLI::IsMember({"paper", "paper-first", "paper-exact", "akaze", "orb"}));
   app.add_option("--period", options.period_s,
                  "re-estimate at most every this many seconds of sim time (when a map changed)");
   app.add_option("--transforms-period", transforms_period_s,

@@ -4,6 +4,8 @@ mrslam_add_catch_test(merge_tests merge
     corner_detector_test.cc
     cylindrical_descriptor_test.cc
     paper_matcher_test.cc
+    staged_matcher_test.cc
+    structural_walls_test.cc
     feature_matcher_test.cc
     grid_fusion_test.cc
     multi_map_merger_test.cc

@@ -1,0 +1,132 @@
+#include "merge/staged_matcher.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "common/map_image.h"
+#include "test_maps.h"
+
+namespace mrslam {
+namespace merge {
+namespace {
+
+using testing::AngleErrorDeg;
+using testing::LoadTestMap;
+using testing::MeanPointError;
+using testing::Turn;
+using testing::Window;
+
+struct KnownPair {
+  OccupancyGrid a, b;
+  Rigid2 truth;  // B cells -> A cells
+};
+
+// Two windows of the real office crop overlapping by about half, B turned by theta.
+KnownPair MakeKnownPair(const OccupancyGrid& map_a, const OccupancyGrid& map_b, double theta_deg) {
+  KnownPair pair;
+  pair.a = Window(map_a, 0, 0, 420, 420);
+  const OccupancyGrid b_window = Window(map_b, 220, 0, 420, 420);
+  Rigid2 canvas_to_window;
+  pair.b = Turn(b_window, theta_deg * M_PI / 180.0, 2.5, -1.5, &canvas_to_window);
+  pair.truth = Rigid2(220.0, 0.0, 0.0) * canvas_to_window;
+  return pair;
+}
+
+// Furniture moved in: 10 x 10 cell (0.5 m) cabinets in the map's free space, each at least
+// 14 cells (0.7 m) from any other wall.
+OccupancyGrid WithFurniture(OccupancyGrid map, int boxes, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> px(14, map.width() - 25), py(14, map.height() - 25);
+  for (int placed = 0, tries = 0; placed < boxes && tries < 100000; ++tries) {
+    const int x0 = px(rng), y0 = py(rng);
+    bool free = true;
+    for (int y = y0 - 14; y < y0 + 24 && free; ++y) {
+      for (int x = x0 - 14; x < x0 + 24 && free; ++x) free = map.at(x, y) == kCellFree;
+    }
+    if (!free) continue;
+    for (int y = y0; y < y0 + 10; ++y) {
+      for (int x = x0; x < x0 + 10; ++x) map.at(x, y) = kCellOccupied;
+    }
+    ++placed;
+  }
+  return map;
+}
+
+TEST_CASE("staged matcher with its fallback off is the first stage alone") {
+  if (testing::TestMapsMissing()) return;
+  const OccupancyGrid map = LoadTestMap("gdc3_offices");
+  const KnownPair pair = MakeKnownPair(map, map, 107.0);
+  StagedMatcherOptions options;
+  options.fallback_enabled = false;
+  const MergeResult staged = StagedMatcher(options).Match(pair.a, pair.b);
+  const MergeResult first = PaperMatcher().Match(pair.a, pair.b);
+  REQUIRE(staged.accepted == first.accepted);
+  CHECK(staged.stage == "paper");
+  CHECK(staged.stage_ms[5] == 0.0);
+  CHECK(staged.cells_b_to_a.x() == Approx(first.cells_b_to_a.x()));
+  CHECK(staged.similarity == Approx(first.similarity));
+}
+
+TEST_CASE(
+    "the fallback accepts a known transform that moved furniture makes the first stage "
+    "reject") {
+  if (testing::TestMapsMissing()) return;
+  const OccupancyGrid map = LoadTestMap("gdc3_offices");
+  const double theta = GENERATE(17.0, 197.0, -45.0);
+  const KnownPair pair = MakeKnownPair(map, WithFurniture(map, 100, 3), theta);
+  const MergeResult first = PaperMatcher().Match(pair.a, pair.b);
+  INFO("theta " << theta << ": first stage " << RejectReasonName(first.reason) << " "
+                << first.detail << ", wall agreement " << first.wall_agreement);
+  // The boxes are walls of B in A's free space: the strict check must see them.
+  REQUIRE_FALSE(first.accepted);
+  CHECK(first.reason == RejectReason::kInconsistentOverlap);
+  const MergeResult r = StagedMatcher().Match(pair.a, pair.b);
+  INFO("staged: " << RejectReasonName(r.reason) << " " << r.detail);
+  REQUIRE(r.accepted);
+  CHECK(r.stage == "fallback");
+  CHECK(r.stage_ms[5] > 0.0);
+  CHECK(MeanPointError(pair.b, r.cells_b_to_a, pair.truth) <= 1.0);
+  CHECK(AngleErrorDeg(r.cells_b_to_a, pair.truth) <= 0.5);
+}
+
+TEST_CASE("staged matcher merges a real re-mapped pair (ut_gdc3 3 and 3ne) at its truth") {
+  const char* kA = "maps/ut_gdc3/3.yaml";
+  const char* kB = "maps/ut_gdc3/3ne.yaml";
+  if (mrslam::testing::SkipWithoutData(kA) || mrslam::testing::SkipWithoutData(kB)) return;
+  const OccupancyGrid whole_a = LoadMapImage(mrslam::testing::DataFile(kA)).grid;
+  const OccupancyGrid whole_b = LoadMapImage(mrslam::testing::DataFile(kB)).grid;
+  // PROVENANCE.md: 3ne's pixel (c, r) is 3's (c + 2, r + 680); grid rows count from the
+  // bottom. The office wing of the test crop, from each map.
+  const int bottom_a = whole_a.height() - 700 - 420;
+  const int shift_y = whole_a.height() - whole_b.height() - 680;
+  const OccupancyGrid crop_a = Window(whole_a, 440, bottom_a, 700, 420);
+  const OccupancyGrid crop_b = Window(whole_b, 440 - 2, bottom_a - shift_y, 700, 420);
+  const double theta = GENERATE(0.0, 107.0, 250.0);
+  const KnownPair pair = MakeKnownPair(crop_a, crop_b, theta);
+  const MergeResult r = StagedMatcher().Match(pair.a, pair.b);
+  INFO("theta " << theta << ": " << RejectReasonName(r.reason) << " " << r.detail);
+  REQUIRE(r.accepted);
+  CHECK(MeanPointError(pair.b, r.cells_b_to_a, pair.truth) <= 1.5);
+  CHECK(AngleErrorDeg(r.cells_b_to_a, pair.truth) <= 0.5);
+}
+
+TEST_CASE("staged matcher rejects windows of two different buildings, fallback included") {
+  if (testing::TestMapsMissing()) return;
+  const OccupancyGrid offices = LoadTestMap("gdc3_offices");
+  const OccupancyGrid intel = LoadTestMap("intel_lab");
+  const double theta = GENERATE(0.0, 33.0, 90.0, 211.0);
+  Rigid2 unused;
+  const OccupancyGrid b =
+      Turn(Window(intel, 80, 80, 420, 420), theta * M_PI / 180.0, 0, 0, &unused);
+  const MergeResult r = StagedMatcher().Match(Window(offices, 0, 0, 420, 420), b);
+  INFO("theta " << theta << ": " << r.stage << " " << RejectReasonName(r.reason) << " "
+                << r.detail);
+  CHECK_FALSE(r.accepted);
+  CHECK(r.stage == "paper");   // a rejection reports the first stage's reasons
+  CHECK(r.stage_ms[5] > 0.0);  // after the fallback ran
+}
+
+}  // namespace
+}  // namespace merge
+}  // namespace mrslam
