@@ -25,6 +25,7 @@
 #include "merge/cylindrical_descriptor.h"
 #include "merge/map_matcher.h"
 #include "merge/paper_matcher.h"
+#include "merge/staged_matcher.h"
 
 namespace fs = std::filesystem;
 using mrslam::NormalizeAngle;
@@ -32,6 +33,36 @@ using mrslam::OccupancyGrid;
 using mrslam::Rigid2;
 
 namespace {
+
+// The halves of docs/data_split.md, by map folder: parameters may be chosen on the tuning
+// half only; the validation half is quoted, never tuned on. Keep in step with that file.
+const char* const kTuningMaps[] = {"intel_lab", "mit_building31", "ut_gdc3"};
+const char* const kValidationMaps[] = {"mit_stata_basement", "ut_gdc2", "willow_2010",
+                                       "willow_full_stage", "izs_campus"};
+
+enum class Half { kTuning, kValidation, kMixed };
+const char* HalfName(Half h) {
+  return h == Half::kTuning ? "tuning" : (h == Half::kValidation ? "validation" : "mixed");
+}
+
+// A folder in neither list counts as validation: new data is never tuned on by accident.
+Half HalfOf(const std::string& folder) {
+  for (const char* name : kTuningMaps) {
+    if (folder == name) return Half::kTuning;
+  }
+  return Half::kValidation;
+}
+
+// Real re-mapped pairs of one floor (each folder's PROVENANCE.md): B's image pixel (c, r) is
+// A's (c + dc, r + dr).
+struct RealPairSpec {
+  const char* folder;
+  const char* file_a;
+  const char* file_b;
+  int dc, dr;
+};
+const RealPairSpec kRealPairs[] = {{"ut_gdc3", "3.yaml", "3ne.yaml", 2, 680},
+                                   {"ut_gdc2", "2.yaml", "2_original.pgm", 0, 0}};
 
 struct SourceMap {
   std::string name;
@@ -44,6 +75,8 @@ struct BenchPair {
   bool positive = true;
   Rigid2 truth;  // B cells -> A cells
   double overlap = 0.0;
+  Half half = Half::kTuning;
+  bool real = false;  // a window pair of a real re-mapped pair
 };
 
 std::vector<SourceMap> LoadMaps(const std::string& dir) {
@@ -242,6 +275,73 @@ bool MakeNegative(const SourceMap& ma, const SourceMap& mb, int size, std::mt199
   return true;
 }
 
+// Windows of a real re-mapped pair: A from map_a, B from map_b at the place that overlaps A's
+// window by `overlap`, rotated by theta. No synthetic degradation: the maps differ as real
+// re-mapped maps do. b_to_a takes map_b's cells to map_a's (an integer shift).
+bool MakeRealPositive(const SourceMap& map_a, const SourceMap& map_b, int b_to_a_x, int b_to_a_y,
+                      int size, double overlap, double theta, std::mt19937_64& rng,
+                      BenchPair* pair) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int d = static_cast<int>(std::lround((1.0 - overlap) * size));
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    const int dir = static_cast<int>(u(rng) * 4) % 4;
+    const int dx = dir == 0 ? d : (dir == 1 ? -d : 0), dy = dir == 2 ? d : (dir == 3 ? -d : 0);
+    int ax, ay;
+    if (!PickWindow(map_a.grid, size, size, rng, &ax, &ay)) return false;
+    const int bx = ax + dx, by = ay + dy;  // B's window, in map_a's cells
+    const int ox0 = std::max(ax, bx), oy0 = std::max(ay, by);
+    const int ow = size - std::abs(dx), oh = size - std::abs(dy);
+    const Content oc = CountContent(map_a.grid, ox0, oy0, ow, oh);
+    const Content bc = CountContent(map_b.grid, bx - b_to_a_x, by - b_to_a_y, size, size);
+    if (oc.occupied < 0.004 * size * size || oc.known < 0.25 * ow * oh) continue;
+    if (bc.known < 0.3 * size * size || bc.occupied < 0.01 * size * size) continue;
+    pair->a = Crop(map_a.grid, ax, ay, size, size);
+    const OccupancyGrid b_window = Crop(map_b.grid, bx - b_to_a_x, by - b_to_a_y, size, size);
+    const double ext = size * (std::fabs(std::cos(theta)) + std::fabs(std::sin(theta)));
+    const int cw = static_cast<int>(std::ceil(ext)) + 20;
+    Rigid2 canvas_to_window;
+    pair->b = Rotate(b_window, theta, cw, cw, 0.0, 0.0, &canvas_to_window);
+    pair->truth = Rigid2(bx - ax, by - ay, 0.0) * canvas_to_window;
+    pair->positive = true;
+    pair->real = true;
+    pair->overlap = overlap;
+    char label[128];
+    std::snprintf(label, sizeof(label), "real %s ov%.0f%% th%.1f", map_a.name.c_str(),
+                  overlap * 100, theta * 180 / M_PI);
+    pair->label = label;
+    return true;
+  }
+  return false;
+}
+
+// Five rotated window pairs from each real re-mapped pair found under maps_dir.
+std::vector<BenchPair> MakeRealPairs(const std::string& maps_dir, int size, std::mt19937_64& rng) {
+  std::vector<BenchPair> pairs;
+  const double thetas_deg[] = {0.0, 72.0, 144.0, 216.0, 288.0};
+  for (const RealPairSpec& spec : kRealPairs) {
+    const fs::path folder = fs::path(maps_dir) / spec.folder;
+    SourceMap a, b;
+    try {
+      a = {spec.folder, mrslam::LoadMapImage((folder / spec.file_a).string()).grid};
+      b = {spec.folder, mrslam::LoadMapImage((folder / spec.file_b).string()).grid};
+    } catch (const mrslam::InputError& e) {
+      std::cerr << "skipping the real pair in " << folder << ": " << e.what() << "\n";
+      continue;
+    }
+    // Grid rows count from the image's bottom: B's row y is A's y + (Ha - Hb - dr).
+    const int shift_x = spec.dc, shift_y = a.grid.height() - b.grid.height() - spec.dr;
+    for (double theta_deg : thetas_deg) {
+      BenchPair p;
+      const double theta = NormalizeAngle((theta_deg + 13.0) * M_PI / 180.0);
+      if (MakeRealPositive(a, b, shift_x, shift_y, size, 0.5, theta, rng, &p)) {
+        p.half = HalfOf(spec.folder);
+        pairs.push_back(std::move(p));
+      }
+    }
+  }
+  return pairs;
+}
+
 // Mean distance between where the estimate and the truth put B's known cells.
 double MeanPointError(const OccupancyGrid& b, const Rigid2& estimate, const Rigid2& truth) {
   double sum = 0;
@@ -263,31 +363,58 @@ double Median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// The figures of one method on one group of pairs (a half, or a half's real pairs).
+struct GroupStats {
+  int positives = 0, correct = 0, wrong_accepts = 0, negatives = 0, false_accepts = 0;
+  std::vector<double> err_cells, err_deg, ms;
+  std::map<std::string, int> correct_by_stage;  // which stage made each correct merge
+};
+
 struct MethodStats {
   std::string method;
-  int positives = 0, correct = 0, wrong_accepts = 0, negatives = 0, false_accepts = 0;
-  std::vector<double> err_cells, err_deg, ms, ms_1024, wall, wall_1024;
-  std::vector<double> stages_1024[5];
+  std::map<std::string, GroupStats> groups;  // "tuning", "validation", "mixed", "real ..."
+  std::vector<double> ms_1024, wall, wall_1024;
+  std::vector<double> stages_1024[6];
   std::vector<double> best_1024;
   int positives_1024 = 0, correct_1024 = 0;
   std::map<std::string, int> reasons;
 };
 
+std::string GroupOf(const BenchPair& pair) {
+  return pair.real ? std::string("real ") + HalfName(pair.half) : HalfName(pair.half);
+}
+
+void Record(const BenchPair& pair, const mrslam::merge::MergeResult& r, bool correct, double err,
+            double err_deg, GroupStats* g) {
+  g->ms.push_back(r.cpu_ms);
+  if (pair.positive) {
+    ++g->positives;
+    g->correct += correct;
+    if (r.accepted && !correct) ++g->wrong_accepts;
+    if (correct) {
+      g->err_cells.push_back(err);
+      g->err_deg.push_back(err_deg);
+      ++g->correct_by_stage[r.stage.empty() ? "first" : r.stage];
+    }
+  } else {
+    ++g->negatives;
+    if (r.accepted) ++g->false_accepts;
+  }
+}
+
 void Evaluate(const mrslam::merge::MapMatcher& matcher, const BenchPair& pair, bool big,
               bool verbose, int repeats, MethodStats* stats) {
   const mrslam::merge::MergeResult r = matcher.Match(pair.a, pair.b);
-  (big ? stats->ms_1024 : stats->ms).push_back(r.cpu_ms);
   if (big) {
+    stats->ms_1024.push_back(r.cpu_ms);
     // Best of `repeats` runs: the cost of the merge itself, without other processes'
     // interference on a shared machine.
     double best = r.cpu_ms;
     for (int k = 1; k < repeats; ++k) best = std::min(best, matcher.Match(pair.a, pair.b).cpu_ms);
     stats->best_1024.push_back(best);
+    for (int k = 0; k < 6; ++k) stats->stages_1024[k].push_back(r.stage_ms[k]);
   }
   (big ? stats->wall_1024 : stats->wall).push_back(r.time_ms);
-  if (big) {
-    for (int k = 0; k < 5; ++k) stats->stages_1024[k].push_back(r.stage_ms[k]);
-  }
   if (!r.accepted) ++stats->reasons[mrslam::merge::RejectReasonName(r.reason)];
   bool correct = false;
   double err = 0, err_deg = 0;
@@ -295,32 +422,41 @@ void Evaluate(const mrslam::merge::MapMatcher& matcher, const BenchPair& pair, b
     err = MeanPointError(pair.b, r.cells_b_to_a, pair.truth);
     err_deg = std::fabs(NormalizeAngle(r.cells_b_to_a.angle() - pair.truth.angle())) * 180 / M_PI;
     correct = r.accepted && err <= 3.0 && err_deg <= 2.0;
-    if (big) {
-      ++stats->positives_1024;
-      stats->correct_1024 += correct;
-    } else {
-      ++stats->positives;
-      stats->correct += correct;
-      if (r.accepted && !correct) ++stats->wrong_accepts;
-      if (correct) {
-        stats->err_cells.push_back(err);
-        stats->err_deg.push_back(err_deg);
-      }
-    }
+  }
+  if (big) {
+    ++stats->positives_1024;
+    stats->correct_1024 += correct;
   } else {
-    ++stats->negatives;
-    if (r.accepted) ++stats->false_accepts;
+    Record(pair, r, correct, err, err_deg, &stats->groups[GroupOf(pair)]);
   }
   if (verbose) {
     std::printf(
-        "  %-6s %-40s %s %-22s c %4d/%4d cand %5d sim %.3f inl %3d wall %.2f err %.2f/%.2f %.1f ms "
-        "%s\n",
+        "  %-6s %-40s %s %-22s %-8s c %4d/%4d cand %5d sim %.3f inl %3d wall %.2f err %.2f/%.2f "
+        "%.1f ms %s\n",
         stats->method.c_str(), pair.label.c_str(), r.accepted ? "ACC" : "rej",
-        mrslam::merge::RejectReasonName(r.reason), r.corners_a, r.corners_b, r.candidates,
-        r.similarity, r.inliers, r.wall_agreement, err, err_deg, r.cpu_ms,
+        mrslam::merge::RejectReasonName(r.reason), r.stage.c_str(), r.corners_a, r.corners_b,
+        r.candidates, r.similarity, r.inliers, r.wall_agreement, err, err_deg, r.cpu_ms,
         pair.positive ? (correct ? "ok" : (r.accepted ? "WRONG" : ""))
                       : (r.accepted ? "FALSE" : ""));
   }
+}
+
+// The synthetic pairs of every half together, mixed negatives included.
+GroupStats AllSynthetic(const MethodStats& s) {
+  GroupStats all;
+  for (const auto& [name, g] : s.groups) {
+    if (name.rfind("real", 0) == 0) continue;
+    all.positives += g.positives;
+    all.correct += g.correct;
+    all.wrong_accepts += g.wrong_accepts;
+    all.negatives += g.negatives;
+    all.false_accepts += g.false_accepts;
+    all.err_cells.insert(all.err_cells.end(), g.err_cells.begin(), g.err_cells.end());
+    all.err_deg.insert(all.err_deg.end(), g.err_deg.begin(), g.err_deg.end());
+    all.ms.insert(all.ms.end(), g.ms.begin(), g.ms.end());
+    for (const auto& [stage, n] : g.correct_by_stage) all.correct_by_stage[stage] += n;
+  }
+  return all;
 }
 
 cv::Mat ToGrey(const OccupancyGrid& g) {
@@ -433,6 +569,8 @@ int main(int argc, char** argv) {
   int pairs_per_cell = 6, window = 360, negatives_per_map = 12, big_pairs = 6, repeats_1024 = 3;
   double degrade = 1.0;
   uint64_t seed = 7;
+  std::string split = "all";
+  int real_window = 512;
   app.add_option("--maps-dir", maps_dir,
                  "folder of map folders (default $MRSLAM_DATA_DIR/maps, else ../shared/maps)");
   app.add_option("--methods", methods_arg, "comma-separated: paper,paper-exact,akaze,orb");
@@ -443,6 +581,10 @@ int main(int argc, char** argv) {
   app.add_option("--repeat-1024", repeats_1024, "runs per 1024 x 1024 pair for the best-of time");
   app.add_option("--degrade", degrade, "degradation strength (0: none)");
   app.add_option("--seed", seed, "random seed");
+  app.add_option("--split", split,
+                 "tuning | validation | all: the halves of docs/data_split.md to run on")
+      ->check(CLI::IsMember({"tuning", "validation", "all"}));
+  app.add_option("--real-window", real_window, "window size of the real re-mapped pairs");
   app.add_flag("--json", json, "print one JSON object");
   app.add_flag("--quick", quick, "fewer pairs, no tables");
   app.add_flag("--verbose", verbose, "print every pair");
@@ -487,8 +629,11 @@ int main(int argc, char** argv) {
   std::string token;
   while (std::getline(ss, token, ',')) {
     try {
-      if (token == "paper") {
-        matchers.push_back(std::make_unique<mrslam::merge::PaperMatcher>(tuned, "paper"));
+      if (token == "paper" || token == "paper-first") {
+        mrslam::merge::StagedMatcherOptions staged;
+        staged.first = tuned;
+        staged.fallback_enabled = token == "paper";
+        matchers.push_back(std::make_unique<mrslam::merge::StagedMatcher>(staged, token));
       } else {
         matchers.push_back(mrslam::merge::CreateMatcher(token));
       }
@@ -505,8 +650,10 @@ int main(int argc, char** argv) {
     for (double overlap : overlaps) {
       for (int k = 0; k < pairs_per_cell; ++k) {
         BenchPair p;
-        if (MakePositive(m, window, overlap, rng, degrade, false, &p))
+        if (MakePositive(m, window, overlap, rng, degrade, false, &p)) {
+          p.half = HalfOf(m.name);
           pairs.push_back(std::move(p));
+        }
       }
     }
   }
@@ -514,7 +661,11 @@ int main(int argc, char** argv) {
     for (int k = 0; k < negatives_per_map; ++k) {
       const size_t j = (i + 1 + k % (maps.size() - 1)) % maps.size();
       BenchPair p;
-      if (MakeNegative(maps[i], maps[j], window, rng, degrade, &p)) pairs.push_back(std::move(p));
+      if (MakeNegative(maps[i], maps[j], window, rng, degrade, &p)) {
+        const Half hi = HalfOf(maps[i].name), hj = HalfOf(maps[j].name);
+        p.half = hi == hj ? hi : Half::kMixed;
+        pairs.push_back(std::move(p));
+      }
     }
   }
   std::vector<BenchPair> big;
@@ -529,6 +680,19 @@ int main(int argc, char** argv) {
     }
   }
 
+  // The real pairs draw from their own generator, so that they do not move the others.
+  std::mt19937_64 real_rng(seed + 1);
+  for (BenchPair& p : MakeRealPairs(maps_dir, real_window, real_rng)) pairs.push_back(std::move(p));
+  // The pairs are drawn for every map, then filtered: a half's pairs are the same whichever
+  // --split is asked for.
+  const auto wanted = [&](const BenchPair& p) {
+    if (split == "all") return true;
+    return p.half == (split == "tuning" ? Half::kTuning : Half::kValidation);
+  };
+  pairs.erase(
+      std::remove_if(pairs.begin(), pairs.end(), [&](const BenchPair& p) { return !wanted(p); }),
+      pairs.end());
+
   std::vector<MethodStats> stats;
   for (const auto& matcher : matchers) {
     MethodStats s;
@@ -538,40 +702,85 @@ int main(int argc, char** argv) {
     stats.push_back(std::move(s));
   }
 
+  std::vector<std::string> group_names;
+  for (const char* g : {"tuning", "validation", "mixed", "real tuning", "real validation"}) {
+    for (const MethodStats& s : stats) {
+      if (s.groups.count(g)) {
+        group_names.push_back(g);
+        break;
+      }
+    }
+  }
+  auto num = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
+  auto group_json = [&](const GroupStats& g) {
+    nlohmann::json j;
+    j["positives"] = g.positives;
+    j["correct"] = g.correct;
+    j["wrong_accepts"] = g.wrong_accepts;
+    j["negatives"] = g.negatives;
+    j["false_accepts"] = g.false_accepts;
+    j["median_err_cells"] = num(Median(g.err_cells));
+    j["median_err_deg"] = num(Median(g.err_deg));
+    j["median_ms"] = num(Median(g.ms));
+    j["correct_by_stage"] = g.correct_by_stage;
+    return j;
+  };
   if (json) {
     nlohmann::json out;
+    out["split"] = split;
+    out["tuning_maps"] = kTuningMaps;
+    out["validation_maps"] = kValidationMaps;
     out["methods"] = nlohmann::json::array();
     for (const MethodStats& s : stats) {
-      nlohmann::json j;
+      nlohmann::json j = group_json(AllSynthetic(s));
       j["method"] = s.method;
-      j["positives"] = s.positives;
-      j["correct"] = s.correct;
-      j["wrong_accepts"] = s.wrong_accepts;
-      j["negatives"] = s.negatives;
-      j["false_accepts"] = s.false_accepts;
-      auto num = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
-      j["median_err_cells"] = num(Median(s.err_cells));
-      j["median_err_deg"] = num(Median(s.err_deg));
-      j["median_ms"] = num(Median(s.ms));
       j["median_ms_1024"] = num(Median(s.ms_1024));
+      j["best_ms_1024"] = num(Median(s.best_1024));
+      for (const std::string& g : group_names) {
+        if (s.groups.count(g)) j["groups"][g] = group_json(s.groups.at(g));
+      }
       out["methods"].push_back(j);
     }
     std::cout << out.dump() << std::endl;
     return 0;
   }
   std::printf(
-      "mrslam-bench-merge: %zu maps, %zu overlapping pairs (%d cells, overlap 30/50/70%%), "
-      "%zu 1024x1024 pairs, degrade %.1f, seed %llu, one thread\n",
-      maps.size(), pairs.size(), window, big.size(), degrade,
+      "mrslam-bench-merge: split %s, %zu maps, %zu pairs (%d cells, overlap 30/50/70%%; real "
+      "pairs %d cells, 50%%), %zu 1024x1024 pairs, degrade %.1f, seed %llu, one thread\n",
+      split.c_str(), maps.size(), pairs.size(), window, real_window, big.size(), degrade,
       static_cast<unsigned long long>(seed));
-  std::printf("\n%-12s %9s %9s %7s %10s %7s %10s %9s %9s %10s %9s\n", "method", "positives",
-              "correct", "rate", "wrong_acc", "negat.", "false_acc", "err_cell", "err_deg",
-              "median_ms", "ms_1024");
+  std::printf("tuning maps:");
+  for (const char* m : kTuningMaps) std::printf(" %s", m);
+  std::printf("; validation maps:");
+  for (const char* m : kValidationMaps) std::printf(" %s", m);
+  std::printf("\n\n%-12s %-16s %9s %9s %7s %10s %7s %10s %9s %9s %10s  %s\n", "method", "pairs",
+              "positives", "correct", "rate", "wrong_acc", "negat.", "false_acc", "err_cell",
+              "err_deg", "median_ms", "correct by stage");
+  auto print_row = [](const std::string& method, const std::string& name, const GroupStats& g) {
+    std::printf("%-12s %-16s %9d %9d %6.1f%% %10d %7d %10d %9.2f %9.2f %10.1f ", method.c_str(),
+                name.c_str(), g.positives, g.correct,
+                g.positives ? 100.0 * g.correct / g.positives : 0.0, g.wrong_accepts, g.negatives,
+                g.false_accepts, Median(g.err_cells), Median(g.err_deg), Median(g.ms));
+    for (const auto& [stage, n] : g.correct_by_stage) std::printf(" %s=%d", stage.c_str(), n);
+    std::printf("\n");
+  };
   for (const MethodStats& s : stats) {
-    std::printf("%-12s %9d %9d %6.1f%% %10d %7d %10d %9.2f %9.2f %10.1f %9.1f\n", s.method.c_str(),
-                s.positives, s.correct, s.positives ? 100.0 * s.correct / s.positives : 0.0,
-                s.wrong_accepts, s.negatives, s.false_accepts, Median(s.err_cells),
-                Median(s.err_deg), Median(s.ms), Median(s.ms_1024));
+    for (const std::string& g : group_names) {
+      if (s.groups.count(g)) print_row(s.method, g, s.groups.at(g));
+    }
+    print_row(s.method, "all synthetic", AllSynthetic(s));
+  }
+  std::printf("\n1024x1024 pairs (all maps; timing): median CPU ms");
+  for (const MethodStats& s : stats) std::printf("  %s %.1f", s.method.c_str(), Median(s.ms_1024));
+  // The speed target is relative to m-explore's pipeline in the same run.
+  for (const MethodStats& s : stats) {
+    if (s.method == "akaze" || stats.empty() || Median(s.ms_1024) <= 0.0) continue;
+    for (const MethodStats& k : stats) {
+      if (k.method == "akaze") {
+        std::printf("  (akaze / %s: %.1fx)", s.method.c_str(),
+                    Median(k.ms_1024) / Median(s.ms_1024));
+      }
+    }
   }
   std::printf(
       "\nms are CPU time of the merging thread; median wall-clock ms (this machine's load"
@@ -583,9 +792,10 @@ int main(int argc, char** argv) {
     if (s.method.rfind("paper", 0) != 0 || s.stages_1024[0].empty()) continue;
     std::printf(
         "\n%s stages at 1024x1024 (median CPU ms): detect %.1f, describe %.1f, "
-        "candidates %.1f, RANSAC %.1f, verify %.1f",
+        "candidates %.1f, RANSAC %.1f, verify %.1f, fallback %.1f",
         s.method.c_str(), Median(s.stages_1024[0]), Median(s.stages_1024[1]),
-        Median(s.stages_1024[2]), Median(s.stages_1024[3]), Median(s.stages_1024[4]));
+        Median(s.stages_1024[2]), Median(s.stages_1024[3]), Median(s.stages_1024[4]),
+        Median(s.stages_1024[5]));
   }
   std::printf("\nmedian over the 1024x1024 pairs of each pair's best of %d runs (CPU ms):",
               repeats_1024);
