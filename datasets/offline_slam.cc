@@ -1,5 +1,7 @@
 #include "datasets/offline_slam.h"
 
+#include <algorithm>
+#include <cmath>
 #include <ctime>
 
 #include "slam/bench/route_planner.h"
@@ -23,20 +25,34 @@ OccupancyGrid BuildReferenceMap(const std::vector<LogScan>& scans, const slam::S
 
 }  // namespace
 
-slam::SlamOptions SlamOptionsForLaser(const slam::LaserScan& scan, const slam::SlamOptions& base) {
+slam::SlamOptions SlamOptionsForScanSpacing(double scan_spacing, const slam::SlamOptions& base) {
   slam::SlamOptions options = base;
-  (void)scan;
+  // The defaults assume a node every map_update_distance (10 Hz scans); sparser scans make
+  // a node each, so the gap and windows that are path lengths scale with the spacing.
+  const double ratio = std::max(1.0, scan_spacing / base.map_update_distance);
+  options.loop_closure.min_node_gap =
+      std::max(1, static_cast<int>(std::lround(base.loop_closure.min_node_gap / ratio)));
+  options.loop_closure.linear_window = base.loop_closure.linear_window * ratio;
+  options.loop_closure.angular_window = base.loop_closure.angular_window * ratio;
   return options;
+}
+
+double MedianStep(const std::vector<Rigid2>& odometry) {
+  std::vector<double> steps;
+  for (size_t i = 1; i < odometry.size(); ++i) {
+    steps.push_back((odometry[i].translation() - odometry[i - 1].translation()).norm());
+  }
+  return slam::Percentile(steps, 0.5);
 }
 
 OfflineSlamRun RunOfflineSlam(const std::vector<LogScan>& scans, bool has_real_odometry,
                               const OfflineSlamOptions& options) {
   OfflineSlamRun run;
   if (scans.empty()) return run;
-  const slam::SlamOptions slam_options = options.derive_from_sensor
-                                             ? SlamOptionsForLaser(scans.front().scan, options.slam)
-                                             : options.slam;
   const std::vector<Rigid2> odometry = MakeOdometry(scans, has_real_odometry, options.odometry);
+  const slam::SlamOptions slam_options =
+      options.derive_from_spacing ? SlamOptionsForScanSpacing(MedianStep(odometry), options.slam)
+                                  : options.slam;
   slam::SlamProcessor slam(slam_options);
   std::vector<std::pair<int, Rigid2>> from_node;  // newest node, pose relative to it
   int first = -1;                                 // the scan that started the map

@@ -16,15 +16,17 @@ namespace datasets {
 
 struct OfflineSlamOptions {
   slam::SlamOptions slam;
-  // Adapt `slam` to the log's laser (SlamOptionsForLaser) before the run.
-  bool derive_from_sensor = true;
+  // Adapt `slam` to the log's scan spacing (SlamOptionsForScanSpacing) before the run.
+  bool derive_from_spacing = true;
   DriftingOdometryOptions odometry;
   double wall_tolerance = 0.10;  // m: a SLAM wall cell this near a reference wall agrees
 };
 
-// SlamOptions for a laser unlike the simulator's: the parts of `base` that depend on the
-// beam spacing and range are derived from the scan's geometry (datasets/README.md).
-slam::SlamOptions SlamOptionsForLaser(const slam::LaserScan& scan, const slam::SlamOptions& base);
+// SlamOptions for logs whose scans are further apart than base.map_update_distance (the
+// corrected logs: 0.7-1 m): every scan becomes a node, so the loop closer's node gap and
+// search windows, meant as path lengths, scale by scan_spacing / map_update_distance
+// (the median odometry step between scans; no change at or below the update distance).
+slam::SlamOptions SlamOptionsForScanSpacing(double scan_spacing, const slam::SlamOptions& base);
 
 // One offline SLAM run over a log's scans, everything per scan in the log's order.
 struct OfflineSlamRun {
