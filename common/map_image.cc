@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -172,10 +173,14 @@ void SaveMapServerPair(const OccupancyGrid& grid, const std::string& base_path) 
   SaveGridImage(grid, base_path + ".pgm");
   std::ofstream yaml(base_path + ".yaml");
   if (!yaml) throw InputError(base_path + ".yaml: cannot write");
+  // Enough digits that reading the yaml back gives the very same doubles.
+  yaml.precision(std::numeric_limits<double>::max_digits10);
   yaml << "image: " << fs::path(base_path).filename().string() << ".pgm\n"
        << "resolution: " << grid.resolution() << "\n"
        << "origin: [" << grid.geometry.origin.x() << ", " << grid.geometry.origin.y() << ", 0.0]\n"
        << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  yaml.close();
+  if (!yaml) throw InputError(base_path + ".yaml: cannot write");
 }
 
 }  // namespace mrslam

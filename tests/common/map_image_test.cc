@@ -100,6 +100,26 @@ TEST_CASE("map image: a saved map_server pair loads back to the same grid") {
   CHECK(loaded.grid.geometry.origin.x() == Approx(-1.0));
 }
 
+TEST_CASE("map image: a map_server yaml keeps every digit of the origin and resolution") {
+  const fs::path dir = TempDir();
+  GridGeometry geometry;
+  geometry.width = 8;
+  geometry.height = 6;
+  geometry.resolution = 0.0504321987654321;
+  geometry.origin = Eigen::Vector2d(-60.4512345678912, 1234.56789012345);
+  SaveMapServerPair(OccupancyGrid(geometry, kCellFree), (dir / "precise").string());
+  const LoadedMap loaded = LoadMapImage((dir / "precise.yaml").string());
+  CHECK(loaded.grid.geometry.resolution == geometry.resolution);
+  CHECK(loaded.grid.geometry.origin.x() == geometry.origin.x());
+  CHECK(loaded.grid.geometry.origin.y() == geometry.origin.y());
+}
+
+TEST_CASE("map image: a map_server pair that cannot be written is an error naming it") {
+  OccupancyGrid grid(GridGeometry{4, 4, 0.05, Eigen::Vector2d::Zero()}, kCellFree);
+  CHECK_THROWS_WITH(SaveMapServerPair(grid, "/nonexistent-folder/pair"),
+                    Catch::Contains("/nonexistent-folder/pair"));
+}
+
 TEST_CASE("rigid2: composition and inverse") {
   const Rigid2 a(1.0, 2.0, 0.5);
   const Rigid2 b(-0.3, 0.7, -1.2);
