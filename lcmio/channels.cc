@@ -32,8 +32,10 @@ const char* RobotStateName(int state) {
 
 std::string ResolveLcmUrl(const std::string& flag_value) {
   if (!flag_value.empty()) return flag_value;
-  const char* env = std::getenv("MRSLAM_LCM_URL");
-  if (env != nullptr && env[0] != '\0') return env;
+  for (const char* variable : {"MRSLAM_LCM_URL", "LCM_DEFAULT_URL"}) {
+    const char* env = std::getenv(variable);
+    if (env != nullptr && env[0] != '\0') return env;
+  }
   return kDefaultLcmUrl;
 }
 

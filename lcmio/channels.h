@@ -36,7 +36,8 @@ inline const char kDefaultLcmUrl[] = "udpm://239.255.76.67:7667?ttl=0";
 // The name of a robot_status_t state (operation, pause, stopped, failure), "unknown" else.
 const char* RobotStateName(int state);
 
-// flag (if not empty) > $MRSLAM_LCM_URL > kDefaultLcmUrl.
+// flag (if not empty) > $MRSLAM_LCM_URL > $LCM_DEFAULT_URL (LCM's own variable) >
+// kDefaultLcmUrl.
 std::string ResolveLcmUrl(const std::string& flag_value);
 
 }  // namespace mrslam::lcmio

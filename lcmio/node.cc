@@ -66,7 +66,7 @@ void InstallStopSignalHandlers() {
 
 void AddNodeOptions(CLI::App& app, NodeOptions* options) {
   app.add_option("--lcm-url", options->lcm_url,
-                 "LCM URL (default: $MRSLAM_LCM_URL, else udpm://239.255.76.67:7667?ttl=0)");
+                 "LCM URL (default: $MRSLAM_LCM_URL, else $LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0)");
   app.add_option("--run-id", options->run_id, "Run id; messages of other runs are ignored");
   app.add_flag("!--no-lockstep", options->lockstep, "Don't take part in the lockstep clock");
   app.add_option("--drop-rate", options->drop_rate,

@@ -45,15 +45,27 @@ TEST_CASE("channels: robot channels are upper case") {
 TEST_CASE("channels: the default LCM URL keeps traffic on this host (ttl=0)") {
   const char* saved = std::getenv("MRSLAM_LCM_URL");
   const std::string restore = saved != nullptr ? saved : "";
+  const char* saved_lcm = std::getenv("LCM_DEFAULT_URL");
+  const std::string restore_lcm = saved_lcm != nullptr ? saved_lcm : "";
   unsetenv("MRSLAM_LCM_URL");
+  unsetenv("LCM_DEFAULT_URL");
   const std::string url = ResolveLcmUrl("");
   CHECK(url == kDefaultLcmUrl);
   CHECK(url.find("ttl=0") != std::string::npos);
   CHECK(url.find("ttl=1") == std::string::npos);
   // Asking for more is the user's choice, by flag or environment.
   CHECK(ResolveLcmUrl("udpm://239.255.76.67:7667?ttl=1") == "udpm://239.255.76.67:7667?ttl=1");
+  // LCM's own variable is honoured, after mrslam's.
+  setenv("LCM_DEFAULT_URL", "udpm://239.255.76.67:7100?ttl=0", 1);
+  CHECK(ResolveLcmUrl("") == "udpm://239.255.76.67:7100?ttl=0");
   setenv("MRSLAM_LCM_URL", "udpm://239.255.76.67:7000?ttl=1", 1);
   CHECK(ResolveLcmUrl("") == "udpm://239.255.76.67:7000?ttl=1");
+  CHECK(ResolveLcmUrl("udpm://x") == "udpm://x");
+  if (saved_lcm != nullptr) {
+    setenv("LCM_DEFAULT_URL", restore_lcm.c_str(), 1);
+  } else {
+    unsetenv("LCM_DEFAULT_URL");
+  }
   if (saved != nullptr) {
     setenv("MRSLAM_LCM_URL", restore.c_str(), 1);
   } else {
