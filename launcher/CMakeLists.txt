@@ -1,6 +1,6 @@
 add_library(mrslam_launcher process_group.cc run_monitor.cc run_evaluator.cc run_command.cc
   fault_schedule.cc
-  monitor_command.cc inject_command.cc
+  monitor_command.cc inject_command.cc plot_axes.cc
   spy_command.cc replay_command.cc report_writer.cc experiment_command.cc log_maps.cc
   slam_command.cc)
 target_include_directories(mrslam_launcher PUBLIC ${CMAKE_SOURCE_DIR})
@@ -9,8 +9,18 @@ target_link_libraries(mrslam_launcher PUBLIC mrslam::scenario mrslam::sim_clock 
 target_link_libraries(mrslam_launcher PUBLIC mrslam::datasets)  # mrslam slam
 target_link_libraries(mrslam_launcher PUBLIC mrslam::datasets_play)  # log robots in mrslam run
 
+# The version and git hash for `mrslam --version`, refreshed at every build.
+set(MRSLAM_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/mrslam_version.h)
+add_custom_target(mrslam_version_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${MRSLAM_VERSION_HEADER}
+    -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/WriteVersion.cmake
+  BYPRODUCTS ${MRSLAM_VERSION_HEADER}
+  COMMENT "mrslam_version.h")
+
 add_executable(mrslam main.cc)
 target_link_libraries(mrslam PRIVATE mrslam_launcher)
+add_dependencies(mrslam mrslam_version_header)
+target_include_directories(mrslam PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 if(TARGET mrslam_merge_cli)
   target_link_libraries(mrslam PRIVATE mrslam_merge_cli)
   target_compile_definitions(mrslam PRIVATE MRSLAM_HAVE_MERGE_CLI)

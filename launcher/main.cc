@@ -14,6 +14,7 @@
 #include "launcher/run_command.h"
 #include "launcher/slam_command.h"
 #include "launcher/spy_command.h"
+#include "mrslam_version.h"
 #ifdef MRSLAM_HAVE_MERGE_CLI
 #include "merge/merge_command.h"
 #endif
@@ -46,6 +47,9 @@ int main(int argc, char** argv) {
 #endif
   CLI::App app{"mrslam: multi-robot SLAM with map merging and coordinated exploration"};
   app.require_subcommand(1);
+  const std::string version =
+      std::string("mrslam ") + MRSLAM_VERSION + " (" + MRSLAM_GIT_HASH + ")";
+  app.set_version_flag("--version", version);
   mrslam::launcher::RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "Run a scenario and write a report");
   mrslam::launcher::AddRunOptions(run, &run_args);
@@ -72,6 +76,7 @@ int main(int argc, char** argv) {
   app.footer(
       "Also: mrslam merge A B [--method paper|akaze|orb] [--json] [--out merged.png]\n"
       "      mrslam merge --log FILE --robots A,B [--at T] [--method ...] [--json] [--out ...]");
+  for (CLI::App* command : app.get_subcommands({})) command->set_version_flag("--version", version);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
