@@ -50,6 +50,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(MrslamTesting)
 
 add_subdirectory(lcmtypes)
+add_subdirectory(spy)
 add_subdirectory(common)
 add_subdirectory(lcmio)
 add_subdirectory(sim)
