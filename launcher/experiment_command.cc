@@ -18,6 +18,7 @@
 #include <tuple>
 
 #include "common/errors.h"
+#include "launcher/plot_axes.h"
 #include "sim/scenario/scenario.h"
 
 namespace mrslam::launcher {
@@ -65,30 +66,69 @@ std::string SignedFixed(double value, int precision) {
   return out.str();
 }
 
-void WriteBarPlot(const std::vector<ExperimentRow>& rows, const std::string& path) {
-  const int width = 200 + 110 * static_cast<int>(rows.size()), height = 400, bottom = 70, top = 50;
+// Bars of the mean exploration time per row, coloured by policy, on a time axis with ticks,
+// the value over each bar, the team under it and a legend of the policies.
+bool WriteBarPlot(const std::vector<ExperimentRow>& rows, const std::string& path) {
+  const int slot = 110, width = 260 + slot * static_cast<int>(rows.size()), height = 440;
   cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
-  double max_time = 1.0;
-  for (const auto& r : rows) max_time = std::max(max_time, r.mean_time_s);
+  PlotFrame frame;
+  frame.area = cv::Rect(80, 50, slot * static_cast<int>(rows.size()) + 20, height - 50 - 90);
+  frame.x_max = frame.area.width;
+  frame.numeric_x = false;
+  for (const auto& r : rows) frame.y_max = std::max(frame.y_max, r.mean_time_s * 1.1);
+  DrawAxes(&image, frame, "", "mean exploration time (s)");
   const cv::Scalar colours[] = {{180, 110, 40}, {40, 140, 220}, {60, 170, 60}};
   std::map<std::string, int> policy_index;
+  std::vector<LegendEntry> legend;
   for (size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i];
-    const int index = policy_index.emplace(r.policy, policy_index.size()).first->second;
-    const int x = 60 + 110 * static_cast<int>(i);
-    const int bar = static_cast<int>((height - top - bottom) * r.mean_time_s / max_time);
-    cv::rectangle(image, cv::Point(x, height - bottom - bar), cv::Point(x + 60, height - bottom),
-                  colours[index % 3], cv::FILLED);
-    cv::putText(image, Fixed(r.mean_time_s, 0) + " s", cv::Point(x, height - bottom - bar - 6),
-                cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    cv::putText(image, r.team, cv::Point(x, height - bottom + 20), cv::FONT_HERSHEY_SIMPLEX, 0.4,
-                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    cv::putText(image, r.policy, cv::Point(x, height - bottom + 40), cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                colours[index % 3], 1, cv::LINE_AA);
+    const auto [it, added] = policy_index.emplace(r.policy, policy_index.size());
+    const cv::Scalar colour = colours[it->second % 3];
+    if (added) legend.push_back({"policy " + r.policy, colour, 1, true});
+    const int x = 25 + slot * static_cast<int>(i);
+    const cv::Point top = frame.ToPixel(x, std::max(0.0, r.mean_time_s));
+    cv::rectangle(image, top, frame.ToPixel(x + 60, 0), colour, cv::FILLED);
+    PutPlotText(&image, Fixed(r.mean_time_s, 0) + " s", top + cv::Point(0, -6));
+    const cv::Point below = frame.ToPixel(x, 0);
+    PutPlotText(&image, r.team, below + cv::Point(0, 20), 0.4);
+    PutPlotText(&image, std::to_string(r.finished) + "/" + std::to_string(r.runs) + " done",
+                below + cv::Point(0, 40), 0.4, cv::Scalar(90, 90, 90));
   }
-  cv::putText(image, "mean exploration time", cv::Point(10, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55,
-              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  cv::imwrite(path, image);
+  PutPlotText(&image, "team (runs finished / runs)",
+              cv::Point(frame.area.x, frame.area.y + frame.area.height + 70), 0.5);
+  DrawLegend(&image, cv::Point(frame.area.x + frame.area.width + 15, frame.area.y), legend);
+  return cv::imwrite(path, image);
+}
+
+// A number of the table, null where no run had it (the table's -1).
+nlohmann::json OrNull(double value) { return value < 0 ? nlohmann::json() : nlohmann::json(value); }
+
+// `mrslam experiment --json`: the table's rows, field by field as in table.csv.
+nlohmann::json ExperimentJson(const std::vector<ExperimentRow>& rows, const std::string& out,
+                              size_t runs, int failures) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& r : rows) {
+    list.push_back(
+        {{"policy", r.policy},
+         {"team", r.team},
+         {"robots", r.robots},
+         {"runs", r.runs},
+         {"finished", r.finished},
+         {"mean_time_s", r.mean_time_s},
+         {"reduction_pct",
+          std::isnan(r.reduction_pct) ? nlohmann::json() : nlohmann::json(r.reduction_pct)},
+         {"mean_t90_s", OrNull(r.mean_t90_s)},
+         {"mean_error_cm", OrNull(r.mean_error_cm)},
+         {"median_merge_ms", OrNull(r.median_merge_ms)},
+         {"coverage_min", r.coverage_min},
+         {"mean_distance_m", r.mean_distance_m}});
+  }
+  return {{"out", out},
+          {"runs", runs},
+          {"failed_runs", failures},
+          {"rows", list},
+          {"table", out + "/table.md"},
+          {"plot", out + "/plot.png"}};
 }
 
 // A report's number, or nothing when the field is missing or not a number (a report of a
@@ -258,6 +298,8 @@ void AddExperimentOptions(CLI::App* command, ExperimentArgs* args) {
   command->add_option("--jobs", args->jobs, "Runs at once")->check(CLI::PositiveNumber);
   command->add_option("--out", args->out_dir, "Output folder (default runs/experiment_<name>)");
   command->add_option("--time-limit", args->time_limit, "Override the time limit (sim s)");
+  command->add_flag("--json", args->json,
+                    "Print the table as one JSON object on stdout (progress goes to stderr)");
 }
 
 int RunExperimentCommand(const ExperimentArgs& args, const std::string& bin_dir) {
@@ -292,8 +334,9 @@ int RunExperimentCommand(const ExperimentArgs& args, const std::string& bin_dir)
       }
     }
   }
-  std::cout << "mrslam experiment: " << jobs.size() << " runs, " << args.jobs << " at a time, in "
-            << out << "\n";
+  std::ostream& progress = args.json ? std::cerr : std::cout;
+  progress << "mrslam experiment: " << jobs.size() << " runs, " << args.jobs << " at a time, in "
+           << out << "\n";
   // Each run is its own `mrslam run` (its own port and run id), so runs never meet.
   std::map<pid_t, const Job*> running;
   size_t next = 0;
@@ -329,9 +372,9 @@ int RunExperimentCommand(const ExperimentArgs& args, const std::string& bin_dir)
     running.erase(done);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     if (code != 0 && code != 1) ++failures;
-    std::cout << "  " << job->policy << ", " << TeamLabel(job->team) << ", seed " << job->seed
-              << ": exit " << code << "\n"
-              << std::flush;
+    progress << "  " << job->policy << ", " << TeamLabel(job->team) << ", seed " << job->seed
+             << ": exit " << code << "\n"
+             << std::flush;
   }
   std::vector<nlohmann::json> reports;
   for (const auto& job : jobs) {
@@ -368,7 +411,14 @@ int RunExperimentCommand(const ExperimentArgs& args, const std::string& bin_dir)
   }
   md << "\n![mean exploration time](plot.png)\n";
   std::ofstream(out + "/table.md") << md.str();
-  WriteBarPlot(rows, out + "/plot.png");
+  if (!WriteBarPlot(rows, out + "/plot.png")) {
+    std::cerr << "mrslam experiment: cannot write " << out << "/plot.png\n";
+    return 1;
+  }
+  if (args.json) {
+    std::cout << ExperimentJson(rows, out, jobs.size(), failures).dump() << "\n";
+    return failures == 0 ? 0 : 1;
+  }
   std::cout << "\n"
             << md.str() << "\nmrslam experiment: table in " << out << "/table.md, " << out
             << "/table.csv and " << out << "/plot.png\n";

@@ -21,6 +21,7 @@ struct ExperimentArgs {
   int jobs = 1;
   std::string out_dir;
   std::optional<double> time_limit;
+  bool json = false;  // the table as one JSON object on stdout; progress to stderr
 };
 
 void AddExperimentOptions(CLI::App* command, ExperimentArgs* args);

@@ -1,5 +1,6 @@
 #include "launcher/report_writer.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "common/robot_palette.h"
+#include "launcher/plot_axes.h"
 
 namespace mrslam::launcher {
 namespace {
@@ -20,61 +22,67 @@ std::string Number(const nlohmann::json& value, int precision, const std::string
   return out.str();
 }
 
+// Robot r's own coverage in one coverage_series sample (0 where the sample lacks it).
+double RobotCoverage(const nlohmann::json& sample, size_t r) {
+  const nlohmann::json per_robot = sample.value("robots", nlohmann::json::array());
+  return r < per_robot.size() && per_robot[r].is_number() ? per_robot[r].get<double>() : 0.0;
+}
+
 }  // namespace
 
 bool WriteCoveragePlot(const nlohmann::json& report, const std::string& png_path) {
   const nlohmann::json series = report.value("coverage_series", nlohmann::json::array());
   if (series.size() < 2) return false;
-  const int width = 800, height = 400, left = 60, right = 140, top = 20, bottom = 50;
+  const int width = 900, height = 460;
   cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
-  const double t_max = std::max(1.0, series.back().value("t", 1.0));
-  auto to_pixel = [&](double t, double c) {
-    return cv::Point(left + static_cast<int>((width - left - right) * t / t_max),
-                     height - bottom - static_cast<int>((height - top - bottom) * c));
-  };
-  // Axes and grid lines at every 20 %.
-  for (int i = 0; i <= 5; ++i) {
-    const double c = i / 5.0;
-    cv::line(image, to_pixel(0, c), to_pixel(t_max, c), cv::Scalar(225, 225, 225), 1);
-    cv::putText(image, std::to_string(i * 20) + "%", to_pixel(0, c) + cv::Point(-50, 5),
-                cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  }
-  cv::line(image, to_pixel(0, 0), to_pixel(t_max, 0), cv::Scalar(0, 0, 0), 1);
-  cv::line(image, to_pixel(0, 0), to_pixel(0, 1), cv::Scalar(0, 0, 0), 1);
-  std::ostringstream t_label;
-  t_label << "simulated time (s), 0 - " << std::fixed << std::setprecision(0) << t_max;
-  cv::putText(image, t_label.str(), cv::Point(left, height - 15), cv::FONT_HERSHEY_SIMPLEX, 0.5,
-              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  const nlohmann::json robots = report.value("robots", nlohmann::json::array());
+  PlotFrame frame;
+  frame.area = cv::Rect(80, 50, width - 80 - 170, height - 50 - 70);
+  frame.x_max = std::max(1.0, series.back().value("t", 1.0));
+  frame.y_max = 1.0;
+  DrawAxes(&image, frame, "simulated time (s)", "coverage of the reachable free area (%)", 100.0);
+  PutPlotText(&image, std::string("coverage: ") + report.value("scenario", std::string("run")),
+              cv::Point(frame.area.x, 22), 0.55);
   auto draw = [&](auto value_of, const cv::Scalar& colour, int thickness) {
     for (size_t i = 1; i < series.size(); ++i) {
-      cv::line(image, to_pixel(series[i - 1].value("t", 0.0), value_of(series[i - 1])),
-               to_pixel(series[i].value("t", 0.0), value_of(series[i])), colour, thickness,
+      cv::line(image, frame.ToPixel(series[i - 1].value("t", 0.0), value_of(series[i - 1])),
+               frame.ToPixel(series[i].value("t", 0.0), value_of(series[i])), colour, thickness,
                cv::LINE_AA);
     }
   };
+  std::vector<LegendEntry> legend = {{"team", cv::Scalar(0, 0, 0), 2}};
+  const nlohmann::json robots = report.value("robots", nlohmann::json::array());
   for (size_t r = 0; r < robots.size(); ++r) {
     const PaletteRgb rgb = RobotPaletteRgb(static_cast<int>(r));
     const cv::Scalar colour(rgb.b, rgb.g, rgb.r);  // OpenCV is BGR
-    draw(
-        [r](const nlohmann::json& s) {
-          const auto& per_robot = s["robots"];
-          return r < per_robot.size() ? per_robot[r].get<double>() : 0.0;
-        },
-        colour, 1);
-    cv::putText(image, robots[r].value("name", "?"),
-                cv::Point(width - right + 15, top + 40 + 20 * r), cv::FONT_HERSHEY_SIMPLEX, 0.5,
-                colour, 1, cv::LINE_AA);
+    draw([r](const nlohmann::json& s) { return RobotCoverage(s, r); }, colour, 1);
+    legend.push_back({robots[r].value("name", "?") + " (own map)", colour, 1});
   }
   draw([](const nlohmann::json& s) { return s.value("team", 0.0); }, cv::Scalar(0, 0, 0), 2);
-  cv::putText(image, "team", cv::Point(width - right + 15, top + 15), cv::FONT_HERSHEY_SIMPLEX,
-              0.55, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
+  DrawLegend(&image, cv::Point(frame.area.x + frame.area.width + 12, frame.area.y), legend);
   return cv::imwrite(png_path, image);
+}
+
+bool WriteCoverageCsv(const nlohmann::json& report, const std::string& csv_path) {
+  const nlohmann::json series = report.value("coverage_series", nlohmann::json::array());
+  const nlohmann::json robots = report.value("robots", nlohmann::json::array());
+  std::ofstream csv(csv_path);
+  csv << "t_s,team";
+  for (const auto& r : robots) csv << "," << r.value("name", "?");
+  csv << "\n";
+  for (const auto& sample : series) {
+    csv << sample.value("t", 0.0) << "," << sample.value("team", 0.0);
+    for (size_t r = 0; r < robots.size(); ++r) csv << "," << RobotCoverage(sample, r);
+    csv << "\n";
+  }
+  return static_cast<bool>(csv.flush());
 }
 
 void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   namespace fs = std::filesystem;
   const bool have_plot = WriteCoveragePlot(report, (fs::path(dir) / "coverage.png").string());
+  if (!WriteCoverageCsv(report, (fs::path(dir) / "coverage.csv").string())) {
+    throw std::runtime_error("cannot write " + (fs::path(dir) / "coverage.csv").string());
+  }
   std::ofstream md(fs::path(dir) / "report.md");
   md << "# mrslam run: " << report.value("scenario", "?") << "\n\n";
   md << "Seed " << report.value("seed", 0) << ", controller `" << report.value("controller", "?")
@@ -116,6 +124,8 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   }
   md << "\n";
   if (have_plot) md << "## Coverage over time\n\n![coverage](coverage.png)\n\n";
+  md << "The coverage series is also in `coverage.csv` (t_s, then the team's and each robot's "
+        "coverage as fractions of the reachable free area).\n\n";
   md << "Maps: `maps/` holds each robot's final map and the merged map (map_server pairs) and "
         "`transforms.json`. The figures come from `report.json`.\n";
 }

@@ -10,8 +10,13 @@ namespace mrslam::launcher {
 // coverage_series into a PNG. Returns false when there is nothing to plot.
 bool WriteCoveragePlot(const nlohmann::json& report, const std::string& png_path);
 
+// Writes the coverage series as CSV: t_s, team, then one column per robot (fractions of the
+// reachable free area). Returns false when the file cannot be written.
+bool WriteCoverageCsv(const nlohmann::json& report, const std::string& csv_path);
+
 // Writes DIR/report.md: the report's figures in readable form, the final image (when
-// DIR/final.png exists) and the coverage plot (DIR/coverage.png).
+// DIR/final.png exists) and the coverage plot (DIR/coverage.png), and DIR/coverage.csv.
+// Throws std::runtime_error when coverage.csv cannot be written.
 void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir);
 
 }  // namespace mrslam::launcher

@@ -3,9 +3,13 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <vector>
 
 #include "common/robot_palette.h"
+#include "launcher/plot_axes.h"
 
 namespace mrslam::launcher {
 namespace {
@@ -47,6 +51,36 @@ TEST_CASE("coverage plot needs two samples") {
   const nlohmann::json report = {{"robots", nlohmann::json::array()},
                                  {"coverage_series", {{{"t", 0}, {"team", 0.0}}}}};
   CHECK_FALSE(WriteCoveragePlot(report, "/nonexistent/never_written.png"));
+}
+
+TEST_CASE("coverage csv holds the series with a column per robot") {
+  nlohmann::json report = {{"robots", {{{"name", "Jade"}}, {{"name", "Luna"}}}},
+                           {"coverage_series",
+                            {{{"t", 0.0}, {"team", 0.0}, {"robots", {0.0, 0.0}}},
+                             {{"t", 2.5}, {"team", 0.5}, {"robots", {0.25, 0.375}}}}}};
+  const std::filesystem::path csv =
+      std::filesystem::temp_directory_path() / "mrslam_coverage_csv_test.csv";
+  REQUIRE(WriteCoverageCsv(report, csv.string()));
+  std::ifstream in(csv);
+  std::string header, first, second;
+  std::getline(in, header);
+  std::getline(in, first);
+  std::getline(in, second);
+  std::filesystem::remove(csv);
+  CHECK(header == "t_s,team,Jade,Luna");
+  CHECK(first == "0,0,0,0");
+  CHECK(second == "2.5,0.5,0.25,0.375");
+  CHECK_FALSE(WriteCoverageCsv(report, "/nonexistent/never_written.csv"));
+}
+
+TEST_CASE("plot ticks are 1, 2 or 5 times a power of ten and cover the range") {
+  CHECK(NiceTicks(150.0, 8) == std::vector<double>{0, 20, 40, 60, 80, 100, 120, 140});
+  CHECK(NiceTicks(100.0, 5) == std::vector<double>{0, 20, 40, 60, 80, 100});
+  const std::vector<double> fractions = NiceTicks(1.0, 5);
+  REQUIRE(fractions.size() == 6);
+  CHECK(fractions[1] == Approx(0.2));
+  CHECK(fractions.back() == Approx(1.0));
+  CHECK(NiceTicks(0.0, 5) == std::vector<double>{0.0});
 }
 
 }  // namespace
