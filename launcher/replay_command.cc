@@ -1,12 +1,15 @@
 #include "launcher/replay_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <lcm/lcm-cpp.hpp>
+#include <map>
 #include <mrslam/clock_ack_t.hpp>
 #include <mrslam/clock_tick_t.hpp>
+#include <mrslam/laser_scan_t.hpp>
 #include <mrslam/map_transform_set_t.hpp>
 #include <mrslam/participant_t.hpp>
 #include <nlohmann/json.hpp>
@@ -71,44 +74,114 @@ std::vector<std::string> ChannelsPublishedBy(const std::string& component,
 }
 
 void AddReplayOptions(CLI::App* command, ReplayArgs* args) {
-  command->add_option("log", args->log_path, "LCM log recorded by mrslam run --log")->required();
+  command
+      ->add_option("log", args->log_path,
+                   "LCM log recorded by mrslam run --log, or by lcm-logger (then --scenario)")
+      ->required();
   command->add_option("--only", args->only, "Processes to run again: merge,decide,slam,nav")
       ->delimiter(',')
       ->check(CLI::IsMember({"merge", "decide", "slam", "nav"}));
   command->add_option("--speed", args->speed,
                       "Pace to the log's timestamps at this factor (default: lockstep)");
-  command->add_option("--scenario", args->scenario_path, "Scenario (default: from LOG.json)");
+  command->add_option("--scenario", args->scenario_path,
+                      "Scenario (default: from LOG.json; required without it)");
   command->add_option("--out", args->out_dir, "Output folder (default: LOG.replay)");
   command->add_flag("--quiet", args->quiet, "Don't echo the processes' output");
+  command->add_flag("--json", args->json, "Print the summary as one JSON object");
 }
 
-int RunReplayCommand(const ReplayArgs& args, const std::string& bin_dir) {
-  // The sidecar tells which scenario, robots and run the log belongs to.
+namespace {
+
+// mrslam run --log writes LOG.json beside the log: the scenario, robots and run id.
+ReplaySource ReadSidecar(const std::string& sidecar_path) {
+  std::ifstream in(sidecar_path);
   nlohmann::json sidecar;
-  {
-    std::ifstream in(args.log_path + ".json");
-    if (!in) {
-      std::cerr << "mrslam replay: " << args.log_path
-                << ".json: missing (written by mrslam run --log next to the log)\n";
-      return kExitBadInput;
-    }
-    try {
-      in >> sidecar;
-    } catch (const nlohmann::json::exception& e) {
-      std::cerr << "mrslam replay: " << args.log_path << ".json: " << e.what() << "\n";
-      return kExitBadInput;
-    }
+  try {
+    in >> sidecar;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(sidecar_path + ": " + e.what());
   }
   if (!sidecar.contains("robots") || !sidecar.contains("run_id") ||
       !sidecar.contains("scenario_file")) {
-    std::cerr << "mrslam replay: " << args.log_path
-              << ".json: expected keys 'robots', 'run_id' and 'scenario_file'\n";
+    throw InputError(sidecar_path + ": expected keys 'robots', 'run_id' and 'scenario_file'");
+  }
+  ReplaySource source;
+  source.robots = sidecar["robots"].get<std::vector<std::string>>();
+  source.run_id = sidecar["run_id"].get<int64_t>();
+  source.scenario = sidecar["scenario_file"].get<std::string>();
+  return source;
+}
+
+bool EndsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// The sidecar when there is one, else what the log itself tells; --scenario wins.
+ReplaySource ResolveReplaySource(const ReplayArgs& args) {
+  const std::string sidecar_path = args.log_path + ".json";
+  if (fs::exists(sidecar_path)) {
+    ReplaySource source = ReadSidecar(sidecar_path);
+    if (!args.scenario_path.empty()) source.scenario = args.scenario_path;
+    return source;
+  }
+  if (args.scenario_path.empty()) {
+    throw InputError(args.log_path + ": no " + sidecar_path +
+                     " (written by mrslam run --log); for a log from another recorder, such "
+                     "as lcm-logger, name the run's scenario with --scenario");
+  }
+  ReplaySource source = InferReplaySource(args.log_path);
+  source.scenario = args.scenario_path;
+  return source;
+}
+
+}  // namespace
+
+ReplaySource InferReplaySource(const std::string& log_path) {
+  lcm::LogFile log(log_path, "r");
+  if (!log.good()) throw InputError(log_path + ": cannot read LCM log");
+  std::map<int64_t, uint64_t> messages_per_run;
+  std::vector<std::pair<int64_t, std::string>> scan_robots;  // (run id, robot), first seen
+  while (const lcm::LogEvent* event = log.readNextEvent()) {
+    int64_t utime = 0, run_id = 0;
+    if (!lcmio::PeekHeader(event->data, event->datalen, &utime, &run_id)) continue;
+    ++messages_per_run[run_id];
+    mrslam::laser_scan_t scan;
+    if (!EndsWith(event->channel, "_SCAN") || scan.decode(event->data, 0, event->datalen) < 0 ||
+        lcmio::ScanChannel(scan.robot) != event->channel) {
+      continue;
+    }
+    const std::pair<int64_t, std::string> key(run_id, scan.robot);
+    if (std::find(scan_robots.begin(), scan_robots.end(), key) == scan_robots.end()) {
+      scan_robots.push_back(key);
+    }
+  }
+  if (messages_per_run.empty()) throw InputError(log_path + ": holds no mrslam message");
+  ReplaySource source;
+  source.run_id = std::max_element(messages_per_run.begin(), messages_per_run.end(),
+                                   [](const auto& a, const auto& b) { return a.second < b.second; })
+                      ->first;
+  for (const auto& [run_id, robot] : scan_robots) {
+    if (run_id == source.run_id) source.robots.push_back(robot);
+  }
+  if (source.robots.empty()) {
+    throw InputError(log_path + ": no laser_scan_t on a <ROBOT>_SCAN channel of run " +
+                     std::to_string(source.run_id) + ", so its robots are unknown");
+  }
+  return source;
+}
+
+int RunReplayCommand(const ReplayArgs& args, const std::string& bin_dir) {
+  ReplaySource source;
+  try {
+    source = ResolveReplaySource(args);
+  } catch (const InputError& e) {
+    std::cerr << "mrslam replay: " << e.what() << "\n";
     return kExitBadInput;
   }
-  const std::vector<std::string> robots = sidecar["robots"].get<std::vector<std::string>>();
-  const int64_t run_id = sidecar["run_id"].get<int64_t>();
-  const std::string scenario =
-      args.scenario_path.empty() ? sidecar["scenario_file"].get<std::string>() : args.scenario_path;
+  const std::vector<std::string>& robots = source.robots;
+  const int64_t run_id = source.run_id;
+  const std::string& scenario = source.scenario;
   lcm::LogFile log(args.log_path, "r");
   if (!log.good()) {
     std::cerr << "mrslam replay: " << args.log_path << ": cannot read LCM log\n";
@@ -202,7 +275,7 @@ int RunReplayCommand(const ReplayArgs& args, const std::string& bin_dir) {
     }
   } catch (const std::exception& e) {
     std::cerr << "mrslam replay: " << e.what() << "\n";
-    return 1;
+    return 3;  // failure to start, as for mrslam run
   }
   lcmio::InstallStopSignalHandlers();
   const bool lockstep = args.speed <= 0.0;
@@ -270,9 +343,21 @@ int RunReplayCommand(const ReplayArgs& args, const std::string& bin_dir) {
                            {"ticks", ticks},
                            {"outputs_recorded", recorded}};
   result["map_transforms"] = have_transforms ? TransformsToJson(last_transforms) : nullptr;
-  std::ofstream(fs::path(out_dir) / "replay.json") << result.dump(2) << "\n";
+  result["run_id"] = run_id;
+  result["robots"] = robots;
+  result["out"] = out_dir;
+  std::ofstream replay_json(fs::path(out_dir) / "replay.json");
+  replay_json << result.dump(2) << "\n";
+  if (!replay_json.flush()) {
+    std::cerr << "mrslam replay: cannot write " << (fs::path(out_dir) / "replay.json") << "\n";
+    return 1;
+  }
+  if (args.json) {
+    std::cout << result.dump() << "\n";
+    return 0;
+  }
   std::cout << "mrslam replay: played " << played << " messages (" << ticks << " ticks) into "
-            << robot_list.size() << " robots' " << args.only.size() << " component(s); outputs in "
+            << robots.size() << " robots' " << args.only.size() << " component(s); outputs in "
             << out_dir << "\n";
   return 0;
 }
