@@ -1,5 +1,7 @@
 #include "launcher/monitor_command.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -225,7 +227,9 @@ void OnMessage(const lcm::ReceiveBuffer* buffer, const std::string& channel, Mon
 void AddMonitorOptions(CLI::App* command, MonitorArgs* args) {
   command->add_option("--lcm-url", args->lcm_url, "LCM URL of the run (printed by mrslam run)");
   command->add_option("--run-id", args->run_id, "Show this run only (default: the first heard)");
-  command->add_flag("--plain", args->plain, "Print a block per period, for logs");
+  command->add_flag("--plain", args->plain,
+                    "Print a block per period, for logs (the default when stdout is not a "
+                    "terminal)");
   command->add_option("--period", args->period_s, "Seconds between updates")
       ->check(CLI::PositiveNumber);
   command->add_option("--duration", args->duration_s, "Stop after this many seconds (0: never)");
@@ -243,13 +247,15 @@ int RunMonitorCommand(const MonitorArgs& args) {
   lcmio::InstallStopSignalHandlers();
   const double start = WallSeconds();
   double next = start + args.period_s;
-  if (!args.plain) std::cout << "\033[2J";
+  // Like mrslam run: redraw in place only on a terminal, never into a file or a pipe.
+  const bool plain = args.plain || isatty(STDOUT_FILENO) == 0;
+  if (!plain) std::cout << "\033[2J";
   while (!lcmio::StopSignalReceived()) {
     const double now = WallSeconds();
     if (args.duration_s > 0 && now - start >= args.duration_s) break;
     if (now >= next) {
       const std::string text = view.Render(args.period_s);
-      if (args.plain) {
+      if (plain) {
         std::cout << text << "----\n";
       } else {
         std::cout << "\033[H\033[J" << text;  // redraw in place

@@ -59,14 +59,41 @@ TEST_CASE("monitor --plain shows every robot's state of a running scenario") {
   CHECK(text.find("----") != std::string::npos);
 }
 
-TEST_CASE("spy puts the types jar on the CLASSPATH with the run's URL") {
+TEST_CASE("spy starts lcm.spy.Spy on java with the jars it needs and the run's URL") {
   const std::string bin = std::string(MRSLAM_BINARY_DIR) + "/bin/mrslam";
   const std::string text =
       Capture(bin + " spy --print --lcm-url 'udpm://239.255.76.67:7777?ttl=0'");
-  CHECK(text.find("mrslam_lcmtypes.jar") != std::string::npos);
-  CHECK(text.find("lcm-spy --lcm-url='udpm://239.255.76.67:7777?ttl=0'") != std::string::npos);
-  const std::string jar = std::string(MRSLAM_BINARY_DIR) + "/share/java/mrslam_lcmtypes.jar";
-  CHECK(std::filesystem::exists(jar));
+  INFO(text);
+  for (const char* jar : {"/lcm.jar:", "mrslam_lcmtypes.jar", "mrslam_spy.jar", "jchart2d.jar"}) {
+    CHECK(text.find(jar) != std::string::npos);
+  }
+  // Debian's lcm-spy script passes -Xincgc, which Java 17 refuses: the class is started itself.
+  CHECK(text.find("'lcm.spy.Spy' '--lcm-url=udpm://239.255.76.67:7777?ttl=0'") !=
+        std::string::npos);
+  CHECK(text.find("LCM_DEFAULT_URL='udpm://239.255.76.67:7777?ttl=0'") != std::string::npos);
+  CHECK(text.find("-Xincgc") == std::string::npos);
+  CHECK(std::filesystem::exists(std::string(MRSLAM_BINARY_DIR) + "/share/java/mrslam_spy.jar"));
+}
+
+TEST_CASE("spy without a display names xvfb-run and fails to start") {
+  const std::string bin = std::string(MRSLAM_BINARY_DIR) + "/bin/mrslam";
+  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + bin + " spy 2>&1";
+  const std::string text = Capture(command);
+  INFO(text);
+  CHECK(text.find("no display") != std::string::npos);
+  CHECK(text.find("xvfb-run") != std::string::npos);
+  CHECK(WEXITSTATUS(std::system((command + " > /dev/null").c_str())) == 3);
+}
+
+TEST_CASE("monitor writes plain blocks into a pipe and redraws in place on a terminal") {
+  const std::string bin = std::string(MRSLAM_BINARY_DIR) + "/bin/mrslam";
+  const std::string monitor = bin + " monitor --duration 1.6 --period 0.5";
+  const std::string piped = Capture(monitor + " | cat");
+  CHECK(piped.find("\033[") == std::string::npos);
+  CHECK(piped.find("----") != std::string::npos);
+  // util-linux's script gives the monitor a pseudo-terminal as its stdout.
+  const std::string on_tty = Capture("script -qec '" + monitor + "' /dev/null");
+  CHECK(on_tty.find("\033[H\033[J") != std::string::npos);
 }
 
 }  // namespace
