@@ -31,6 +31,11 @@
 namespace mrslam::launcher {
 namespace {
 
+// A process that could not be started, or a simulator that crashed.
+constexpr int kExitFailedToStart = 3;
+// A file of the run's output folder that could not be written.
+constexpr int kExitOutputNotWritten = 4;
+
 namespace fs = std::filesystem;
 
 double WallSeconds() {
@@ -88,7 +93,7 @@ int RunShare(const RunArgs& args, const std::vector<ProcessSpec>& specs, const s
     node = std::make_unique<lcmio::Node>(node_options);
   } catch (const std::exception& e) {
     std::cerr << "mrslam run: " << e.what() << "\n";
-    return 1;
+    return kExitFailedToStart;
   }
   double last_tick_wall = -1.0;
   node->Subscribe<mrslam::clock_tick_t>(
@@ -102,7 +107,7 @@ int RunShare(const RunArgs& args, const std::vector<ProcessSpec>& specs, const s
     for (const auto& spec : specs) group.Start(spec);
   } catch (const std::exception& e) {
     std::cerr << "mrslam run: " << e.what() << "\n";
-    return 1;
+    return kExitFailedToStart;
   }
   bool failed = false, interrupted = false;
   size_t ended = 0;
@@ -158,6 +163,9 @@ void AddRunOptions(CLI::App* command, RunArgs* args) {
   command->add_option("--policy", args->policy, "Decision policy: paper, nearest or utility")
       ->check(CLI::IsMember({"paper", "nearest", "utility"}));
   command->add_flag("--quiet", args->quiet, "Don't echo the processes' output");
+  command->add_flag("--json", args->json,
+                    "Print the summary as one JSON object on stdout (implies --quiet; the "
+                    "run's header goes to stderr)");
   command->add_option("--log", args->log_path,
                       "Record every channel into this LCM event log (see mrslam replay)");
   command
@@ -236,7 +244,8 @@ int LoadRunScenario(const RunArgs& args, sim::Scenario* scenario) {
   }
   if (!StartsHere(args, "sim") &&
       (!args.run_id.has_value() ||
-       (args.lcm_url.empty() && std::getenv("MRSLAM_LCM_URL") == nullptr))) {
+       (args.lcm_url.empty() && std::getenv("MRSLAM_LCM_URL") == nullptr &&
+        std::getenv("LCM_DEFAULT_URL") == nullptr))) {
     std::cerr << "mrslam run: --only without sim joins a run started elsewhere: give that "
                  "run's --lcm-url and --run-id\n";
     return kExitBadInput;
@@ -244,11 +253,14 @@ int LoadRunScenario(const RunArgs& args, sim::Scenario* scenario) {
   return 0;
 }
 
-// The run's own LCM URL: --lcm-url, else MRSLAM_LCM_URL, else a free port of this host.
+// The run's own LCM URL: --lcm-url, else MRSLAM_LCM_URL, else LCM_DEFAULT_URL (LCM's own
+// variable), else a free port of this host.
 std::string ChooseLcmUrl(const RunArgs& args, std::mt19937_64& rng) {
   if (!args.lcm_url.empty()) return args.lcm_url;
-  const char* env = std::getenv("MRSLAM_LCM_URL");
-  if (env != nullptr && env[0] != '\0') return env;
+  for (const char* variable : {"MRSLAM_LCM_URL", "LCM_DEFAULT_URL"}) {
+    const char* env = std::getenv(variable);
+    if (env != nullptr && env[0] != '\0') return env;
+  }
   return "udpm://239.255.76.67:" + std::to_string(PickFreePort(rng)) + "?ttl=0";
 }
 
@@ -628,7 +640,8 @@ nlohmann::json RobotReports(const RunPlan& plan, const nlohmann::json& sim_summa
       r["final_pose"] = s.value("final_pose", nlohmann::json::array());
     }
     const nlohmann::json& h = heard["robots"][robot];
-    r["ate_rmse_m"] = h["ate_rmse_m"];
+    for (const char* key : {"ate_rmse_m", "ate_max_m", "ate_samples"})
+      r[key] = h.value(key, nlohmann::json());
     r["map_kbps"] = h["map_kbps"];
     r["state"] = h["state"];
     r["coverage"] = h.value("coverage", nlohmann::json(nullptr));
@@ -716,20 +729,34 @@ int ExitCodeOf(const std::string& end_reason, const RunOutcome& outcome) {
   if (end_reason == "finished") return 0;
   if (end_reason == "time_limit") return 1;
   std::cerr << "mrslam run: the simulator failed (exit code " << outcome.sim_exit << ")\n";
-  return outcome.sim_exit == kExitBadInput ? kExitBadInput : 1;
+  return outcome.sim_exit == kExitBadInput ? kExitBadInput : kExitFailedToStart;
 }
 
-void PrintRunHeader(const RunPlan& plan) {
-  std::cout << "mrslam run: scenario " << plan.scenario.name << ", seed " << plan.seed << ", "
-            << plan.robots.size() << " robot(s), controller " << plan.controller << "\n"
-            << "mrslam run: LCM URL " << plan.lcm_url << "  run id " << plan.run_id << "\n"
-            << "mrslam run: output in " << plan.out_dir << "\n"
-            << std::flush;
+// `mrslam run --json`: the report's headline figures, where the report is, and the exit code.
+nlohmann::json RunSummaryJson(const nlohmann::json& report, const std::string& report_path,
+                              const std::string& end_reason, int exit_code) {
+  nlohmann::json summary = {
+      {"end_reason", end_reason}, {"exit_code", exit_code}, {"report", report_path}};
+  for (const char* key :
+       {"scenario", "seed", "run_id", "lcm_url", "sim_time_s", "wall_time_s", "realtime_factor",
+        "finished", "exploration_time_s", "t90_s", "coverage", "reconstruction_error_m"}) {
+    summary[key] = report.value(key, nlohmann::json());
+  }
+  return summary;
+}
+
+void PrintRunHeader(const RunPlan& plan, std::ostream& out) {
+  out << "mrslam run: scenario " << plan.scenario.name << ", seed " << plan.seed << ", "
+      << plan.robots.size() << " robot(s), controller " << plan.controller << "\n"
+      << "mrslam run: LCM URL " << plan.lcm_url << "  run id " << plan.run_id << "\n"
+      << "mrslam run: output in " << plan.out_dir << "\n"
+      << std::flush;
 }
 
 // The run with its sim here: the monitor listens, the processes run, the report is written.
 int RunWithSim(const RunArgs& args, const RunPlan& plan, RunProcesses* processes) {
-  PrintRunHeader(plan);
+  // With --json, stdout carries only the summary object.
+  PrintRunHeader(plan, args.json ? std::cerr : std::cout);
   if (plan.lockstep) processes->expect.push_back(RunMonitor::kParticipantName);
   RunMonitor monitor(MonitorConfig(plan));
   if (!StartRecording(args, plan, &monitor)) return kExitBadInput;
@@ -738,7 +765,7 @@ int RunWithSim(const RunArgs& args, const RunPlan& plan, RunProcesses* processes
     RunSupervisor supervisor(args, plan, processes, &monitor);
     supervisor.InstallTickCallback();
     monitor.Start();
-    if (!supervisor.Run(&outcome)) return 1;
+    if (!supervisor.Run(&outcome)) return kExitFailedToStart;
   }
   // Let the last messages arrive before the summary is taken.
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -746,19 +773,31 @@ int RunWithSim(const RunArgs& args, const RunPlan& plan, RunProcesses* processes
   std::string end_reason;
   const nlohmann::json report = BuildReport(args, plan, outcome, &monitor, &end_reason);
   monitor.WriteMaps((fs::path(plan.out_dir) / "maps").string());
+  const std::string trajectories = (fs::path(plan.out_dir) / "trajectories").string();
+  if (!monitor.WriteTrajectories(trajectories)) {
+    std::cerr << "mrslam run: cannot write " << trajectories << "\n";
+    return kExitOutputNotWritten;
+  }
   const std::string report_path = (fs::path(plan.out_dir) / "report.json").string();
   std::ofstream(report_path) << std::setw(2) << report << "\n";
   WriteMarkdownReport(report, plan.out_dir);
+  const int exit_code = ExitCodeOf(end_reason, outcome);
+  if (args.json) {
+    std::cout << RunSummaryJson(report, report_path, end_reason, exit_code).dump() << "\n";
+    return exit_code;
+  }
   std::cout << "mrslam run: " << end_reason << " at t=" << report["sim_time_s"].get<double>()
             << " s (" << std::fixed << std::setprecision(1)
             << report["realtime_factor"].get<double>() << "x real time); report: " << report_path
             << "\n";
-  return ExitCodeOf(end_reason, outcome);
+  return exit_code;
 }
 
 }  // namespace
 
-int RunScenario(const RunArgs& args, const std::string& bin_dir) {
+int RunScenario(const RunArgs& given_args, const std::string& bin_dir) {
+  RunArgs args = given_args;
+  args.quiet = args.quiet || args.json;  // the processes' echo would mix into the JSON
   RunPlan plan;
   if (const int code = PlanRun(args, bin_dir, &plan); code != 0) return code;
   RunProcesses processes = ListProcesses(args, bin_dir, plan);

@@ -21,6 +21,7 @@ struct RunArgs {
   std::string controller = "auto";   // auto, explore, wander, none
   std::vector<std::string> without;  // components to leave out: slam, merge, nav, decide, render
   bool quiet = false;
+  bool json = false;               // the summary as one JSON object on stdout (implies quiet)
   std::string log_path;            // record every channel into this LCM log
   double snapshot_every_s = 10.0;  // renderer snapshots, simulated seconds
   bool video = false;
@@ -36,9 +37,11 @@ struct RunArgs {
 // `mrslam run`: registers its options on a subcommand.
 void AddRunOptions(CLI::App* command, RunArgs* args);
 // Starts the run's processes, waits for its end, writes OUT/report.json. Returns 0 when the
-// run finished, 1 when the time limit ended it first, 2 on bad input, 130 on Ctrl-C.
+// run finished, 1 when the time limit ended it first, 2 on bad input, 3 when a process could
+// not be started or the simulator failed, 130 on Ctrl-C.
 // Without the sim in --only, it only starts its share of a run whose clock is elsewhere and
-// returns 0 once that clock has stopped (1 if one of its processes failed first).
+// returns 0 once that clock has stopped (1 if one of its processes failed first, 3 if one
+// could not be started).
 int RunScenario(const RunArgs& args, const std::string& bin_dir);
 
 }  // namespace mrslam::launcher

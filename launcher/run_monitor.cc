@@ -57,6 +57,18 @@ AteResult ComputeAte(const std::map<int64_t, Rigid2>& ground_truth,
   return result;
 }
 
+std::string TumTrajectory(const std::map<int64_t, Rigid2>& poses, const Rigid2& frame) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(6);
+  for (const auto& [utime, pose] : poses) {
+    const Rigid2 p = frame * pose;
+    out << utime / 1000000 << "." << std::setw(6) << std::setfill('0') << utime % 1000000
+        << std::setfill(' ') << " " << std::setprecision(9) << p.x() << " " << p.y() << " 0 0 0 "
+        << std::sin(p.angle() / 2) << " " << std::cos(p.angle() / 2) << "\n";
+  }
+  return out.str();
+}
+
 RunMonitor::RunMonitor(const Config& config) : config_(config), robots_(config.robots) {
   lcmio::NodeOptions options;
   options.name = kParticipantName;
@@ -394,6 +406,24 @@ void RunMonitor::SampleCoverage(double time_s) {
                                          : 0.0);
   }
   coverage_.push_back(sample);
+}
+
+bool RunMonitor::WriteTrajectories(const std::string& dir) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  for (const auto& robot : robots_) {
+    const RobotTrack& t = tracks_.at(robot);
+    // As ComputeAte: the map frame is the robot's start pose, its first ground-truth pose.
+    const Rigid2 map_from_world =
+        t.ground_truth.empty() ? Rigid2() : t.ground_truth.begin()->second.inverse();
+    std::ofstream estimate(dir + "/" + robot + ".tum");
+    estimate << TumTrajectory(t.slam_pose, Rigid2());
+    std::ofstream truth(dir + "/" + robot + ".truth.tum");
+    truth << TumTrajectory(t.ground_truth, map_from_world);
+    if (!estimate.flush() || !truth.flush()) return false;
+  }
+  return true;
 }
 
 void RunMonitor::WriteMaps(const std::string& dir) const {

@@ -88,6 +88,10 @@ class RunMonitor {
   // Writes each robot's last map and the global map as map_server pairs, plus
   // transforms.json, into dir.
   void WriteMaps(const std::string& dir) const;
+  // Writes dir/NAME.tum (the SLAM estimate) and dir/NAME.truth.tum (ground truth) of every
+  // robot, TUM format, both in the robot's map frame (its true start pose), the frame of the
+  // report's ATE. Returns false when a file cannot be written.
+  bool WriteTrajectories(const std::string& dir) const;
   // Says BYE on behalf of a participant whose process ended, so that the sim neither waits
   // for it at start-up nor for its acknowledgements. Repeated until ForgetGone (a restart).
   void AnnounceGone(const std::string& participant);
@@ -169,6 +173,10 @@ struct AteResult {
 };
 AteResult ComputeAte(const std::map<int64_t, Rigid2>& ground_truth,
                      const std::map<int64_t, Rigid2>& estimate);
+
+// TUM trajectory text, a line "t x y z qx qy qz qw" per pose (t in s, z 0, the heading as a
+// rotation about z), each pose taken into a frame: frame * pose.
+std::string TumTrajectory(const std::map<int64_t, Rigid2>& poses, const Rigid2& frame);
 
 }  // namespace mrslam::launcher
 

@@ -82,8 +82,7 @@ endif()
 
 # Every run writes TUM trajectories; the ATE recomputed from them equals report.json's.
 if(TARGET mrslam AND TARGET mrslam-sim AND TARGET mrslam-slam)
-  find_package(Python3 COMPONENTS Interpreter REQUIRED)
-  set(trajectory_run ${CMAKE_CURRENT_BINARY_DIR}/trajectory_run)
   mrslam_add_netns_test("tools.trajectories in TUM format give the report's ATE"
-    sh -c "$<TARGET_FILE:mrslam> run ${CMAKE_SOURCE_DIR}/scenarios/small.yaml --controller wander --without merge,render --time-limit 20 --quiet --out ${trajectory_run} > ${trajectory_run}.log 2>&1; [ $? -le 1 ] || { tail ${trajectory_run}.log; exit 1; }; exec ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_trajectories.py ${trajectory_run}")
+    ${CMAKE_CURRENT_SOURCE_DIR}/trajectories_test.sh ${CMAKE_BINARY_DIR}/bin
+    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/trajectory_run)
 endif()
