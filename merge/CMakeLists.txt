@@ -11,6 +11,7 @@ add_library(mrslam_merge
   multi_map_merger.cc
   online_merger.cc
   paper_matcher.cc
+  spectrum_search.cc
   staged_matcher.cc
   structural_walls.cc
   transform_hysteresis.cc)

@@ -39,14 +39,14 @@ struct MergeResult {
   int candidates = 0;
   int overlap_cells = 0;        // sampled cells known in both maps
   double wall_agreement = 0.0;  // fraction of walls landing on walls (consistency check)
-  // The stage whose estimate this is: "paper" (or the matcher's name) or "fallback".
+  // The stage whose estimate this is: "paper" (or the matcher's name), "fallback" or "dense".
   std::string stage;
   double confidence = 0.0;  // feature baseline only
   double time_ms = 0.0;     // the estimation alone, wall clock
   double cpu_ms = 0.0;      // the same, CPU time of the calling thread
   // Paper matcher only: CPU ms of detection, description, candidates, RANSAC, verification,
-  // and of the fallback stage (0 when it did not run).
-  double stage_ms[6] = {0, 0, 0, 0, 0, 0};
+  // of the fallback stage and of the dense stage (0 when they did not run).
+  double stage_ms[7] = {0, 0, 0, 0, 0, 0, 0};
 };
 
 // CPU time of the calling thread in ms (wall time misleads on a shared machine).

@@ -94,7 +94,8 @@ int RunMergeCommand(int argc, char** argv) {
       if (!r.stage.empty()) j["stage"] = r.stage;
       j["stage_cpu_ms"] = {{"detect", r.stage_ms[0]},     {"describe", r.stage_ms[1]},
                            {"candidates", r.stage_ms[2]}, {"ransac", r.stage_ms[3]},
-                           {"verify", r.stage_ms[4]},     {"fallback", r.stage_ms[5]}};
+                           {"verify", r.stage_ms[4]},     {"fallback", r.stage_ms[5]},
+                           {"dense", r.stage_ms[6]}};
       if (!r.accepted) j["reason"] = reason;
       std::cout << j.dump() << std::endl;
     } else {

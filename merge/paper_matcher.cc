@@ -406,7 +406,71 @@ class PairJudge {
   DistanceField dist_a_, dist_b_;
 };
 
+// The most similar pose (Eq. 2 on `samples`) within +-cells and +-deg of `guess`, rotating
+// about B's sample centroid.
+Pose LocalSearch(const ClassifiedGrid& a, const SampledCells& samples, const Pose& guess, int cells,
+                 double deg, double deg_step) {
+  double bx = 0, by = 0;
+  for (size_t i = 0; i < samples.x.size(); ++i) {
+    bx += samples.x[i];
+    by += samples.y[i];
+  }
+  bx /= std::max<size_t>(1, samples.x.size());
+  by /= std::max<size_t>(1, samples.x.size());
+  const double ax = guess.X(bx, by), ay = guess.Y(bx, by);
+  const int angle_steps = RoundToInt(deg / std::max(1e-3, deg_step));
+  Pose best = guess;
+  double best_sim = -1.0;
+  for (int k = -angle_steps; k <= angle_steps; ++k) {
+    for (int dy = -cells; dy <= cells; ++dy) {
+      for (int dx = -cells; dx <= cells; ++dx) {
+        const Pose trial =
+            Pose::AboutPivot(guess.theta + k * deg_step * kDeg, bx, by, ax + dx, ay + dy);
+        int overlap = 0;
+        const double sim = OverlapSimilarity(a, samples, trial, &overlap);
+        if (sim > best_sim) {
+          best_sim = sim;
+          best = trial;
+        }
+      }
+    }
+  }
+  return best;
+}
+
 }  // namespace
+
+MergeResult PaperMatcher::JudgeGuesses(const OccupancyGrid& grid_a, const OccupancyGrid& grid_b,
+                                       const std::vector<Rigid2>& guesses, int search_cells,
+                                       double search_deg) const {
+  const double cpu_start = ThreadCpuMs();
+  const auto start = std::chrono::steady_clock::now();
+  const ClassifiedGrid a = ClassifyGrid(grid_a);
+  const ClassifiedGrid b = ClassifyGrid(grid_b);
+  MergeResult best;
+  PairJudge::Reject(RejectReason::kTooFewInliers, "no guess to judge", &best);
+  if (a.HasKnownCells() && b.HasKnownCells()) {
+    const PairJudge judge(a, b, options_);
+    const SampledCells coarse = SampleKnownCells(b, 2 * options_.similarity_stride);
+    double best_score = -1.0;
+    for (const Rigid2& guess : guesses) {
+      Pose pose = LocalSearch(a, coarse, Pose::FromAngle(guess.angle(), guess.x(), guess.y()),
+                              search_cells, search_deg, options_.theta_step_deg);
+      if (options_.subcell_refinement) pose = judge.Refine(pose);
+      MergeResult r;
+      judge.Judge(pose, &r);
+      const double score = (r.accepted ? 10.0 : 0.0) + r.similarity + 0.5 * r.wall_agreement;
+      if (score > best_score) {
+        best_score = score;
+        best = r;
+      }
+      if (r.accepted) break;
+    }
+  }
+  best.time_ms = ElapsedMs(start);
+  best.cpu_ms = ThreadCpuMs() - cpu_start;
+  return best;
+}
 
 PaperMatcherOptions PaperMatcherOptions::PaperExact() {
   PaperMatcherOptions o;

@@ -2,6 +2,7 @@
 #define MRSLAM_MERGE_PAPER_MATCHER_H_
 
 #include <cstdint>
+#include <vector>
 
 #include "merge/corner_detector.h"
 #include "merge/cylindrical_descriptor.h"
@@ -86,6 +87,13 @@ class PaperMatcher : public MapMatcher {
   // uses it to re-check a held transform as the maps grow.
   MergeResult Verify(const OccupancyGrid& a, const OccupancyGrid& b,
                      const Rigid2& cells_b_to_a) const;
+  // Judges coarse guesses (B's cells -> A's cells, best first) of a dense search: each one is
+  // refined by a local search of +-search_cells and +-search_deg on Eq. 2, then by the
+  // sub-cell refinement, then judged as Match's hypotheses are. Returns the first accepted
+  // one, else the best rejected one.
+  MergeResult JudgeGuesses(const OccupancyGrid& a, const OccupancyGrid& b,
+                           const std::vector<Rigid2>& guesses, int search_cells,
+                           double search_deg) const;
   const PaperMatcherOptions& options() const { return options_; }
 
  private:

@@ -16,23 +16,41 @@ StagedMatcher::StagedMatcher(const StagedMatcherOptions& options, std::string na
     : options_(options),
       name_(std::move(name)),
       first_(options.first, "paper"),
-      fallback_(options.fallback, "fallback") {}
+      fallback_(options.fallback, "fallback"),
+      dense_(options.dense) {}
+
+MergeResult StagedMatcher::Dense(const OccupancyGrid& a, const OccupancyGrid& b) const {
+  const double cpu_start = ThreadCpuMs();
+  const std::vector<Rigid2> guesses = dense_.Propose(ClassifyGrid(a), ClassifyGrid(b));
+  const double propose_ms = ThreadCpuMs() - cpu_start;
+  MergeResult r =
+      first_.JudgeGuesses(a, b, guesses, options_.dense_search_cells, options_.dense_search_deg);
+  r.stage = "dense";
+  r.cpu_ms += propose_ms;
+  return r;
+}
 
 MergeResult StagedMatcher::Match(const OccupancyGrid& a, const OccupancyGrid& b) const {
   MergeResult first = first_.Match(a, b);
   first.stage = "paper";
-  if (first.accepted || !options_.fallback_enabled || first.reason == RejectReason::kEmptyMap) {
-    return first;
+  if (first.accepted || first.reason == RejectReason::kEmptyMap) return first;
+  MergeResult fallback, dense;
+  if (options_.fallback_enabled) {
+    fallback = fallback_.Match(a, b);
+    fallback.stage = "fallback";
   }
-  MergeResult fallback = fallback_.Match(a, b);
-  fallback.stage = "fallback";
-  // The fallback's decision when it accepts; otherwise the first stage's reasons.
-  MergeResult result = fallback.accepted ? fallback : first;
-  if (!result.accepted) result.detail += "; fallback: " + fallback.detail;
+  if (options_.dense_enabled && !fallback.accepted) dense = Dense(a, b);
+  // The first later stage that accepts; otherwise the first stage's reasons.
+  MergeResult result = fallback.accepted ? fallback : (dense.accepted ? dense : first);
+  if (!result.accepted && options_.fallback_enabled) {
+    result.detail += "; fallback: " + fallback.detail;
+  }
+  if (!result.accepted && options_.dense_enabled) result.detail += "; dense: " + dense.detail;
   for (int k = 0; k < 5; ++k) result.stage_ms[k] = first.stage_ms[k];
   result.stage_ms[5] = fallback.cpu_ms;
-  result.time_ms = first.time_ms + fallback.time_ms;
-  result.cpu_ms = first.cpu_ms + fallback.cpu_ms;
+  result.stage_ms[6] = dense.cpu_ms;
+  result.time_ms = first.time_ms + fallback.time_ms + dense.time_ms;
+  result.cpu_ms = first.cpu_ms + fallback.cpu_ms + dense.cpu_ms;
   return result;
 }
 

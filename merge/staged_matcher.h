@@ -4,6 +4,7 @@
 #include <string>
 
 #include "merge/paper_matcher.h"
+#include "merge/spectrum_search.h"
 
 namespace mrslam {
 namespace merge {
@@ -13,6 +14,12 @@ struct StagedMatcherOptions {
   // Runs only where the first stage rejects the pair.
   bool fallback_enabled = true;
   PaperMatcherOptions fallback = DefaultFallback();
+  // Then, where the fallback rejects too, Carpin's dense search proposes transforms, each
+  // refined locally and held to the first stage's own decision tests.
+  bool dense_enabled = true;
+  SpectrumSearchOptions dense;
+  int dense_search_cells = 3;     // local search about each guess, in cells either way
+  double dense_search_deg = 1.0;  // and in degrees either way
 
   // The first stage's options, with more RANSAC hypotheses, each verified on the structural
   // walls only, so that moved furniture and clutter do not reject a correct transform.
@@ -21,7 +28,7 @@ struct StagedMatcherOptions {
 
 // The paper's pipeline first; where it rejects the pair, a fallback stage whose verification
 // tolerates moved furniture. MergeResult::stage names the stage whose result is returned, and
-// stage_ms[5] holds the fallback's CPU ms.
+// stage_ms[5] and [6] hold the fallback's and the dense stage's CPU ms.
 class StagedMatcher : public MapMatcher {
  public:
   explicit StagedMatcher(const StagedMatcherOptions& options = StagedMatcherOptions(),
@@ -35,6 +42,9 @@ class StagedMatcher : public MapMatcher {
   std::string name_;
   PaperMatcher first_;
   PaperMatcher fallback_;
+  SpectrumSearch dense_;
+
+  MergeResult Dense(const OccupancyGrid& a, const OccupancyGrid& b) const;
 };
 
 }  // namespace merge

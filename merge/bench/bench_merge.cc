@@ -374,7 +374,7 @@ struct MethodStats {
   std::string method;
   std::map<std::string, GroupStats> groups;  // "tuning", "validation", "mixed", "real ..."
   std::vector<double> ms_1024, wall, wall_1024;
-  std::vector<double> stages_1024[6];
+  std::vector<double> stages_1024[7];
   std::vector<double> best_1024;
   int positives_1024 = 0, correct_1024 = 0;
   std::map<std::string, int> reasons;
@@ -412,7 +412,7 @@ void Evaluate(const mrslam::merge::MapMatcher& matcher, const BenchPair& pair, b
     double best = r.cpu_ms;
     for (int k = 1; k < repeats; ++k) best = std::min(best, matcher.Match(pair.a, pair.b).cpu_ms);
     stats->best_1024.push_back(best);
-    for (int k = 0; k < 6; ++k) stats->stages_1024[k].push_back(r.stage_ms[k]);
+    for (int k = 0; k < 7; ++k) stats->stages_1024[k].push_back(r.stage_ms[k]);
   }
   (big ? stats->wall_1024 : stats->wall).push_back(r.time_ms);
   if (!r.accepted) ++stats->reasons[mrslam::merge::RejectReasonName(r.reason)];
@@ -573,7 +573,8 @@ int main(int argc, char** argv) {
   int real_window = 512;
   app.add_option("--maps-dir", maps_dir,
                  "folder of map folders (default $MRSLAM_DATA_DIR/maps, else ../shared/maps)");
-  app.add_option("--methods", methods_arg, "comma-separated: paper,paper-exact,akaze,orb");
+  app.add_option("--methods", methods_arg,
+                 "comma-separated: paper,paper-first,paper-fallback,paper-exact,akaze,orb");
   app.add_option("--pairs", pairs_per_cell, "positive pairs per map and overlap");
   app.add_option("--negatives", negatives_per_map, "non-overlapping pairs per map");
   app.add_option("--window", window, "window size in cells");
@@ -629,10 +630,12 @@ int main(int argc, char** argv) {
   std::string token;
   while (std::getline(ss, token, ',')) {
     try {
-      if (token == "paper" || token == "paper-first") {
+      if (token == "paper" || token == "paper-first" || token == "paper-fallback") {
+        // paper-first: the first stage alone; paper-fallback: without the dense stage.
         mrslam::merge::StagedMatcherOptions staged;
         staged.first = tuned;
-        staged.fallback_enabled = token == "paper";
+        staged.fallback_enabled = token != "paper-first";
+        staged.dense_enabled = token == "paper";
         matchers.push_back(std::make_unique<mrslam::merge::StagedMatcher>(staged, token));
       } else {
         matchers.push_back(mrslam::merge::CreateMatcher(token));
@@ -792,10 +795,10 @@ int main(int argc, char** argv) {
     if (s.method.rfind("paper", 0) != 0 || s.stages_1024[0].empty()) continue;
     std::printf(
         "\n%s stages at 1024x1024 (median CPU ms): detect %.1f, describe %.1f, "
-        "candidates %.1f, RANSAC %.1f, verify %.1f, fallback %.1f",
+        "candidates %.1f, RANSAC %.1f, verify %.1f, fallback %.1f, dense %.1f",
         s.method.c_str(), Median(s.stages_1024[0]), Median(s.stages_1024[1]),
         Median(s.stages_1024[2]), Median(s.stages_1024[3]), Median(s.stages_1024[4]),
-        Median(s.stages_1024[5]));
+        Median(s.stages_1024[5]), Median(s.stages_1024[6]));
   }
   std::printf("\nmedian over the 1024x1024 pairs of each pair's best of %d runs (CPU ms):",
               repeats_1024);

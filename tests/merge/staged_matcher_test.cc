@@ -59,11 +59,13 @@ TEST_CASE("staged matcher with its fallback off is the first stage alone") {
   const KnownPair pair = MakeKnownPair(map, map, 107.0);
   StagedMatcherOptions options;
   options.fallback_enabled = false;
+  options.dense_enabled = false;
   const MergeResult staged = StagedMatcher(options).Match(pair.a, pair.b);
   const MergeResult first = PaperMatcher().Match(pair.a, pair.b);
   REQUIRE(staged.accepted == first.accepted);
   CHECK(staged.stage == "paper");
   CHECK(staged.stage_ms[5] == 0.0);
+  CHECK(staged.stage_ms[6] == 0.0);
   CHECK(staged.cells_b_to_a.x() == Approx(first.cells_b_to_a.x()));
   CHECK(staged.similarity == Approx(first.similarity));
 }
@@ -125,6 +127,26 @@ TEST_CASE("staged matcher rejects windows of two different buildings, fallback i
   CHECK_FALSE(r.accepted);
   CHECK(r.stage == "paper");   // a rejection reports the first stage's reasons
   CHECK(r.stage_ms[5] > 0.0);  // after the fallback ran
+  CHECK(r.stage_ms[6] > 0.0);  // and the dense stage
+}
+
+TEST_CASE("the dense stage finds a known transform where corners give no hypothesis") {
+  if (testing::TestMapsMissing()) return;
+  const OccupancyGrid map = LoadTestMap("gdc3_offices");
+  const double theta = GENERATE(17.0, 107.0, 211.0, -45.0);
+  const KnownPair pair = MakeKnownPair(map, map, theta);
+  StagedMatcherOptions options;
+  options.first.corners.max_corners = 3;  // too few corners for 5 inliers
+  options.fallback_enabled = false;
+  const StagedMatcher matcher(options);
+  const MergeResult first = matcher.first().Match(pair.a, pair.b);
+  REQUIRE_FALSE(first.accepted);
+  const MergeResult r = matcher.Match(pair.a, pair.b);
+  INFO("theta " << theta << ": " << RejectReasonName(r.reason) << " " << r.detail);
+  REQUIRE(r.accepted);
+  CHECK(r.stage == "dense");
+  CHECK(MeanPointError(pair.b, r.cells_b_to_a, pair.truth) <= 1.0);
+  CHECK(AngleErrorDeg(r.cells_b_to_a, pair.truth) <= 0.5);
 }
 
 }  // namespace
