@@ -95,21 +95,25 @@ public final class SpyProbe {
     String seen = waitFor("channels " + String.join(",", channels) + " with mrslam types",
         () -> decodedRows(table.getModel(), channels));
     System.out.println("SPY_PROBE channel table:\n" + seen);
+    lastTable = "";  // the table is no longer what is waited for
     return table;
   }
 
   // Every expected CHANNEL=TYPE must have a row whose Type column names that lcm type (an
-  // undecoded channel shows "?? <fingerprint>" there instead).
+  // undecoded channel shows "?? <fingerprint>" there instead), with a rate above 0 (lcm-spy
+  // measures it once a second: the channel is live).
   private static String decodedRows(TableModel model, String[] channels) {
     int nameColumn = column(model, "Channel");
     int typeColumn = column(model, "Type");
+    int hzColumn = column(model, "Hz");
     StringBuilder rows = new StringBuilder();
     int decoded = 0;
     for (String expected : channels) {
       String[] channelAndType = expected.split("=");
       for (int row = 0; row < model.getRowCount(); ++row) {
         if (channelAndType[0].equals(model.getValueAt(row, nameColumn))
-            && channelAndType[1].equals(model.getValueAt(row, typeColumn))) {
+            && channelAndType[1].equals(model.getValueAt(row, typeColumn))
+            && rate(model.getValueAt(row, hzColumn)) > 0) {
           ++decoded;
           rows.append("  ").append(expected).append('\n');
         }
@@ -118,6 +122,14 @@ public final class SpyProbe {
     if (decoded == channels.length) return rows.toString();
     lastTable = tableText(model, nameColumn, typeColumn);
     return null;
+  }
+
+  private static double rate(Object hzCell) {
+    try {
+      return Double.parseDouble(String.valueOf(hzCell).trim());
+    } catch (NumberFormatException e) {
+      return 0;
+    }
   }
 
   private static String lastTable = "";
