@@ -101,6 +101,12 @@ TEST_CASE("merge command rejects a non-overlapping pair with a reason") {
     const nlohmann::json j = nlohmann::json::parse(run.out);
     CHECK_FALSE(j.at("accepted").get<bool>());
     CHECK_FALSE(j.at("reason").get<std::string>().empty());
+    if (method == "paper") {
+      // A rejection by the staged matcher reports the first stage, after every stage ran.
+      CHECK(j.at("stage").get<std::string>() == "paper");
+      CHECK(j.at("stage_cpu_ms").at("fallback").get<double>() > 0.0);
+      CHECK(j.at("stage_cpu_ms").at("dense").get<double>() > 0.0);
+    }
   }
 }
 
