@@ -15,8 +15,9 @@ struct VideoRecorderOptions {
   double frames_per_second = 10.0;  // playback rate of the file
 };
 
-// Writes frames of one size into a Motion-JPEG AVI, through FFmpeg (which Debian's OpenCV
-// links) or else OpenCV's built-in writer. Throws InputError naming the path when the file
+// Writes frames of one size into a video chosen by the path's extension: ".mp4" is H.264
+// (FFmpeg's libx264, which Debian's OpenCV links), anything else a Motion-JPEG AVI, through
+// FFmpeg or else OpenCV's built-in writer. Throws InputError naming the path when the file
 // cannot be opened.
 class VideoRecorder {
  public:
@@ -31,7 +32,8 @@ class VideoRecorder {
   // Finishes the file (also done by the destructor).
   void Close();
   int frames() const { return frames_; }
-  // Which writer took the file: "ffmpeg", else "opencv_mjpeg".
+  const std::string& path() const { return path_; }
+  // Which writer took the file: "ffmpeg_h264", "ffmpeg", else "opencv_mjpeg".
   const std::string& backend() const { return backend_; }
 
  private:
@@ -41,6 +43,11 @@ class VideoRecorder {
   std::string backend_;
   int frames_ = 0;
 };
+
+// STEM.mp4 (H.264, which browsers play) where this OpenCV can write it, else STEM.avi
+// (Motion-JPEG). Throws InputError when neither can be opened.
+std::unique_ptr<VideoRecorder> OpenRunVideo(const std::string& stem, cv::Size frame_size,
+                                            const VideoRecorderOptions& options = {});
 
 }  // namespace mrslam::render
 

@@ -136,9 +136,9 @@ class RenderProcess {
     if (options.video) {
       VideoRecorderOptions video_options;
       video_options.frames_per_second = options.video_fps;
-      const std::string path = (fs::path(options.out_dir) / "run.avi").string();
-      video_ = std::make_unique<VideoRecorder>(
-          path, cv::Size(renderer_->view().width(), renderer_->view().height()), video_options);
+      const std::string stem = (fs::path(options.out_dir) / "run").string();
+      video_ = OpenRunVideo(stem, cv::Size(renderer_->view().width(), renderer_->view().height()),
+                            video_options);
     }
     Subscribe();
   }
@@ -292,10 +292,12 @@ int main(int argc, char** argv) {
   app.add_option("scenario", scenario_path, "scenario YAML (floor plan, robots, render:)")
       ->required();
   app.add_option("--robots", robots, "comma-separated robot names (default: all)");
-  app.add_option("--out", options.out_dir, "output directory (snapshots/, final.png, run.avi)")
+  app.add_option("--out", options.out_dir,
+                 "output directory (snapshots/, final.png, run.mp4 or run.avi)")
       ->required();
   app.add_option("--every", every, "simulated seconds between snapshots (default 10)");
-  app.add_flag("--video", video, "also write DIR/run.avi (Motion-JPEG)");
+  app.add_flag("--video", video,
+               "also write DIR/run.mp4 (H.264; DIR/run.avi, Motion-JPEG, without it)");
   app.add_option("--video-period", video_period, "simulated seconds per video frame (default 1)");
   app.add_option("--video-fps", video_fps, "video playback rate (default 10)");
   app.add_option("--width", width, "image width in pixels (default 1024)");

@@ -147,8 +147,10 @@ TEST_CASE("mrslam-render follows a lockstep run and writes snapshots, final.png 
   // Walls: plenty of black pixels.
   CHECK(CountColor(final_image, mrslam::render::kWallColor) > 5000);
 
-  // The video has a frame per simulated second plus the final one.
-  cv::VideoCapture capture(out + "/run.avi");
+  // The video (H.264 MP4: Debian's OpenCV has FFmpeg with libx264) has a frame per simulated
+  // second plus the final one.
+  CHECK_FALSE(std::filesystem::exists(out + "/run.avi"));
+  cv::VideoCapture capture(out + "/run.mp4");
   REQUIRE(capture.isOpened());
   int frames = 0;
   cv::Mat frame;
