@@ -86,3 +86,10 @@ if(TARGET mrslam AND TARGET mrslam-sim AND TARGET mrslam-slam)
     ${CMAKE_CURRENT_SOURCE_DIR}/trajectories_test.sh ${CMAKE_BINARY_DIR}/bin
     ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/trajectory_run)
 endif()
+
+# `run --json` and `experiment --json`: the summary as one JSON object alone on stdout.
+if(TARGET mrslam AND TARGET mrslam-sim AND TARGET mrslam-slam)
+  mrslam_add_netns_test("tools.run and experiment --json print one JSON object"
+    ${CMAKE_CURRENT_SOURCE_DIR}/json_summary_test.sh ${CMAKE_BINARY_DIR}/bin
+    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/json_summary_test)
+endif()
