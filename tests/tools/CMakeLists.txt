@@ -93,3 +93,10 @@ if(TARGET mrslam AND TARGET mrslam-sim AND TARGET mrslam-slam)
     ${CMAKE_CURRENT_SOURCE_DIR}/json_summary_test.sh ${CMAKE_BINARY_DIR}/bin
     ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/json_summary_test)
 endif()
+
+# Exit code 3: a crashed simulator or one that cannot be started (1 is the time limit's).
+if(TARGET mrslam)
+  mrslam_add_netns_test("tools.exit codes: run exits 3 when the simulator crashes or is missing"
+    ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.sh ${CMAKE_BINARY_DIR}/bin
+    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/exit_codes_test)
+endif()
