@@ -6,8 +6,62 @@
 namespace mrslam {
 namespace merge {
 
+namespace {
+
+int KnownCells(const OccupancyGrid& grid) {
+  int known = 0;
+  for (const int8_t v : grid.cells) known += v >= 0;
+  return known;
+}
+
+// The pairs (i < j) of groups not yet failed, in the order they are to be tried.
+std::vector<std::pair<size_t, size_t>> PairsToTry(
+    const std::vector<MapGroup>& groups,
+    const std::set<std::pair<std::string, std::string>>& failed, bool largest_overlap_first) {
+  std::vector<int> known(groups.size(), 0);
+  if (largest_overlap_first) {
+    for (size_t i = 0; i < groups.size(); ++i) known[i] = KnownCells(groups[i].grid);
+  }
+  std::vector<std::pair<size_t, size_t>> pairs;
+  for (size_t i = 0; i < groups.size(); ++i) {
+    for (size_t j = i + 1; j < groups.size(); ++j) {
+      if (!failed.count(std::make_pair(groups[i].name, groups[j].name))) pairs.emplace_back(i, j);
+    }
+  }
+  if (largest_overlap_first) {
+    const auto potential = [&](const std::pair<size_t, size_t>& p) {
+      return std::min(known[p.first], known[p.second]);
+    };
+    std::stable_sort(pairs.begin(), pairs.end(),
+                     [&](const auto& x, const auto& y) { return potential(x) > potential(y); });
+  }
+  return pairs;
+}
+
+// The virtual robot "A_B": A's frame, B's members placed by frame_b_to_a.
+MapGroup Join(const MapGroup& a, const MapGroup& b, const Rigid2& frame_b_to_a,
+              const FusionOptions& fusion) {
+  MapGroup joined;
+  joined.name = a.name + "_" + b.name;
+  joined.members = a.members;
+  joined.member_to_group = a.member_to_group;
+  for (const std::string& member : b.members) {
+    joined.members.push_back(member);
+    joined.member_to_group[member] = frame_b_to_a * b.member_to_group.at(member);
+  }
+  joined.grid = FuseGrids({{&a.grid, Rigid2::Identity()}, {&b.grid, frame_b_to_a}}, fusion);
+  return joined;
+}
+
+}  // namespace
+
 MultiMapMerger::MultiMapMerger(const MapMatcher& matcher, const FusionOptions& fusion)
-    : matcher_(matcher), fusion_(fusion) {}
+    : matcher_(matcher) {
+  options_.fusion = fusion;
+}
+
+MultiMapMerger::MultiMapMerger(const MapMatcher& matcher, const MultiMapMergerOptions& options)
+    : matcher_(matcher), options_(options) {}
 
 MultiMergeResult MultiMapMerger::Merge(std::vector<NamedGrid> maps,
                                        const PairDecision& decision) const {
@@ -27,43 +81,29 @@ MultiMergeResult MultiMapMerger::Merge(std::vector<NamedGrid> maps,
   bool merged_any = true;
   while (groups.size() > 1 && merged_any) {
     merged_any = false;
-    for (size_t i = 0; i < groups.size() && !merged_any; ++i) {
-      for (size_t j = i + 1; j < groups.size() && !merged_any; ++j) {
-        const auto key = std::make_pair(groups[i].name, groups[j].name);
-        if (failed.count(key)) continue;
-        PairAttempt attempt;
-        attempt.map_a = groups[i].name;
-        attempt.map_b = groups[j].name;
-        attempt.members_b = groups[j].members;
-        attempt.estimate = EstimateFrameTransform(matcher_, groups[i].grid, groups[j].grid);
-        if (decision) {
-          attempt.merged = decision(attempt.map_a, attempt.map_b, groups[i].grid, groups[j].grid,
-                                    attempt.estimate, &attempt.frame_b_to_a);
-        } else {
-          attempt.merged = attempt.estimate.result.accepted;
-          attempt.frame_b_to_a = attempt.estimate.frame_b_to_a;
-        }
-        out.attempts.push_back(attempt);
-        if (!attempt.merged) {
-          failed.insert(key);
-          continue;
-        }
-        MapGroup& a = groups[i];
-        MapGroup& b = groups[j];
-        MapGroup joined;
-        joined.name = a.name + "_" + b.name;
-        joined.members = a.members;
-        joined.member_to_group = a.member_to_group;
-        for (const std::string& member : b.members) {
-          joined.members.push_back(member);
-          joined.member_to_group[member] = attempt.frame_b_to_a * b.member_to_group.at(member);
-        }
-        joined.grid =
-            FuseGrids({{&a.grid, Rigid2::Identity()}, {&b.grid, attempt.frame_b_to_a}}, fusion_);
-        groups[i] = std::move(joined);
-        groups.erase(groups.begin() + static_cast<std::ptrdiff_t>(j));
-        merged_any = true;
+    for (const auto& [i, j] : PairsToTry(groups, failed, options_.largest_overlap_first)) {
+      const auto key = std::make_pair(groups[i].name, groups[j].name);
+      PairAttempt attempt;
+      attempt.map_a = groups[i].name;
+      attempt.map_b = groups[j].name;
+      attempt.members_b = groups[j].members;
+      attempt.estimate = EstimateFrameTransform(matcher_, groups[i].grid, groups[j].grid);
+      if (decision) {
+        attempt.merged = decision(attempt.map_a, attempt.map_b, groups[i].grid, groups[j].grid,
+                                  attempt.estimate, &attempt.frame_b_to_a);
+      } else {
+        attempt.merged = attempt.estimate.result.accepted;
+        attempt.frame_b_to_a = attempt.estimate.frame_b_to_a;
       }
+      out.attempts.push_back(attempt);
+      if (!attempt.merged) {
+        failed.insert(key);
+        continue;
+      }
+      groups[i] = Join(groups[i], groups[j], attempt.frame_b_to_a, options_.fusion);
+      groups.erase(groups.begin() + static_cast<std::ptrdiff_t>(j));
+      merged_any = true;
+      break;  // the scan restarts over the new set of groups
     }
   }
   out.groups = std::move(groups);

@@ -50,18 +50,27 @@ using PairDecision = std::function<bool(const std::string& map_a, const std::str
                                         const OccupancyGrid& grid_a, const OccupancyGrid& grid_b,
                                         const FrameEstimate& estimate, Rigid2* frame_b_to_a)>;
 
+struct MultiMapMergerOptions {
+  FusionOptions fusion;
+  // Improvement: try the pairs with the largest overlap potential first (the smaller of the
+  // two maps' known areas: the most the two could share), instead of Algorithm 1's name
+  // order. Ties keep name order; group names stay in name order either way.
+  bool largest_overlap_first = false;
+};
+
 // The paper's Algorithm 1: robots in name order, pairwise merging; a merged pair becomes the
 // virtual robot "Ro1_Ro2" and takes the place of the first one; scanning restarts until one
 // map remains or no pair merges. A pair that failed is not tried again within a call.
 class MultiMapMerger {
  public:
   MultiMapMerger(const MapMatcher& matcher, const FusionOptions& fusion = FusionOptions());
+  MultiMapMerger(const MapMatcher& matcher, const MultiMapMergerOptions& options);
   MultiMergeResult Merge(std::vector<NamedGrid> maps,
                          const PairDecision& decision = PairDecision()) const;
 
  private:
   const MapMatcher& matcher_;
-  FusionOptions fusion_;
+  MultiMapMergerOptions options_;
 };
 
 }  // namespace merge

@@ -108,7 +108,10 @@ OnlineMergeOutput OnlineMerger::Step(int64_t utime) {
     *transform = h.transform();
     return true;
   };
-  MultiMergeResult result = MultiMapMerger(*matcher_, options_.fusion).Merge(named, decision);
+  MultiMapMergerOptions merger;
+  merger.fusion = options_.fusion;
+  merger.largest_overlap_first = options_.largest_overlap_first;
+  MultiMergeResult result = MultiMapMerger(*matcher_, merger).Merge(named, decision);
 
   out.attempts = std::move(result.attempts);
   // The global map: the largest group, the first by name order among equals.

@@ -50,6 +50,9 @@ struct OnlineMergerOptions {
     return v;
   }();
   FusionOptions fusion;
+  // Algorithm 1's pair order (MultiMapMergerOptions::largest_overlap_first). Off until it is
+  // judged on the e2e scenarios.
+  bool largest_overlap_first = false;
 };
 
 // One robot's entry in the output: its transform into the global frame.

@@ -49,6 +49,32 @@ TEST_CASE("Algorithm 1 merges three maps where only (1,3) and (2,3) overlap") {
   CHECK(counts.free > CountCells(three.maps[0].grid).free);
 }
 
+TEST_CASE("largest overlap first tries the pair with the most known cells first") {
+  if (testing::TestMapsMissing()) return;
+  ThreeMaps three = MakeThreeMaps();
+  // Shrink R1 to a corner of itself, so that (R2, R3) has the largest overlap potential
+  // while name order would try (R1, R2) first.
+  OccupancyGrid& r1 = three.maps[0].grid;
+  REQUIRE(three.maps[0].name == "R1");
+  for (int y = 0; y < r1.height(); ++y) {
+    for (int x = 0; x < r1.width(); ++x) {
+      if (x > r1.width() / 2 || y > r1.height() / 2) r1.at(x, y) = kCellUnknown;
+    }
+  }
+  const PaperMatcher matcher;
+  MultiMapMergerOptions options;
+  options.largest_overlap_first = true;
+  const MultiMergeResult result = MultiMapMerger(matcher, options).Merge(three.maps);
+  REQUIRE_FALSE(result.attempts.empty());
+  CHECK(result.attempts[0].map_a == "R2");
+  CHECK(result.attempts[0].map_b == "R3");
+  CHECK(result.attempts[0].merged);
+  // The same pairs merge in name order; only the order of the attempts differs.
+  const MultiMergeResult by_name = MultiMapMerger(matcher).Merge(three.maps);
+  CHECK(by_name.attempts[0].map_a == "R1");
+  CHECK(result.groups.size() == by_name.groups.size());
+}
+
 TEST_CASE("Algorithm 1 stops when nothing more merges") {
   if (testing::TestMapsMissing()) return;
   ThreeMaps three = MakeThreeMaps();
