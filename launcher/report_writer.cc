@@ -33,10 +33,11 @@ double RobotCoverage(const nlohmann::json& sample, size_t r) {
 bool WriteCoveragePlot(const nlohmann::json& report, const std::string& png_path) {
   const nlohmann::json series = report.value("coverage_series", nlohmann::json::array());
   if (series.size() < 2) return false;
-  const int width = 900, height = 460;
+  const int width = 960, height = 480;
   cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   PlotFrame frame;
-  frame.area = cv::Rect(80, 50, width - 80 - 170, height - 50 - 70);
+  // Room on the right for the legend, above for the title and the y axis's title.
+  frame.area = cv::Rect(80, 70, width - 80 - 230, height - 70 - 70);
   frame.x_max = std::max(1.0, series.back().value("t", 1.0));
   frame.y_max = 1.0;
   DrawAxes(&image, frame, "simulated time (s)", "coverage of the reachable free area (%)", 100.0);
