@@ -5,10 +5,11 @@ add_library(mrslam_datasets
   carmen_log.cc
   drifting_odometry.cc
   offline_slam.cc
+  offline_figures_json.cc
   offline_outputs.cc)
 target_include_directories(mrslam_datasets PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mrslam_datasets PUBLIC mrslam::common mrslam::slam mrslam::slam_eval
-  mrslam::sim_world Eigen3::Eigen PRIVATE ZLIB::ZLIB ${OpenCV_LIBS})
+  mrslam::sim_world Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB ${OpenCV_LIBS})
 add_library(mrslam::datasets ALIAS mrslam_datasets)
 
 # mrslam_datasets_play (issue 18, log robots in `mrslam run`): a scenario's log robots (their
