@@ -17,6 +17,7 @@
 #include "common/map_image.h"
 #include "sim/world/controllers.h"
 #include "sim/world/world.h"
+#include "slam/bench/log_cases.h"
 #include "slam/bench/route_planner.h"
 #include "slam/slam_processor.h"
 
@@ -296,6 +297,18 @@ void PrintMeans(const std::string& scenario, const std::vector<Result>& all) {
   std::fflush(stdout);
 }
 
+// The entries of `only` that name no simulated case: with --logs, the logs to run.
+std::vector<std::string> LogNamesIn(const std::vector<std::string>& only,
+                                    const std::vector<Case>& cases) {
+  std::vector<std::string> names;
+  for (const std::string& name : only) {
+    const bool simulated =
+        std::any_of(cases.begin(), cases.end(), [&](const Case& c) { return c.name == name; });
+    if (!simulated) names.push_back(name);
+  }
+  return names;
+}
+
 int ReportBadInput(const std::exception& e) {
   std::cerr << "mrslam-bench-slam: " << e.what() << "\n";
   return kExitBadInput;
@@ -318,7 +331,13 @@ int Main(int argc, char** argv) {
   app.add_option("--scenarios-dir", scenarios_dir, "folder with office.png");
   app.add_option("--maps-dir", maps_dir,
                  "folder of real floor plans (default $MRSLAM_DATA_DIR/maps, else ../shared/maps)");
-  app.add_option("--only", only, "run only these cases: office, mit_building31, intel_lab");
+  app.add_option("--only", only,
+                 "run only these cases: office, mit_building31, intel_lab, and with --logs the "
+                 "logs by name (intel, aces, ...)");
+  std::string logs_dir;
+  app.add_option("--logs", logs_dir,
+                 "also run every CARMEN log in this folder, whole, with the default odometry "
+                 "drift (e.g. ../shared/logs, or $MRSLAM_DATA_DIR/logs)");
   app.add_option("--office-start", office_start, "x y theta of the office start")->expected(3);
   app.add_option("--seconds", seconds, "simulated seconds per route (>= 180)");
   app.add_option("--seed,--seeds", seeds,
@@ -421,6 +440,8 @@ int Main(int argc, char** argv) {
   cases.push_back(
       {"mit_building31", maps_dir + "/mit_building31/building_31.yaml", 0.05, false, Rigid2()});
   cases.push_back({"intel_lab", maps_dir + "/intel_lab/intel.yaml", 0.1, false, Rigid2()});
+  const std::vector<std::string> logs_only = LogNamesIn(only, cases);
+  const bool run_logs = !logs_dir.empty() && (only.empty() || !logs_only.empty());
   if (only.empty()) only = {"office", "mit_building31"};
   if (office_start.size() == 3) {
     cases[0].start = Rigid2(office_start[0], office_start[1], office_start[2]);
@@ -484,6 +505,10 @@ int Main(int argc, char** argv) {
         }
       }
       if (!json && seeds.size() > 1) PrintMeans(c.name, all);
+    }
+    if (run_logs) {
+      LogCaseOptions log_options{logs_dir, logs_only, seeds, !json};
+      for (auto& row : RunLogCases(log_options)) results.push_back(std::move(row));
     }
   } catch (const InputError& e) {
     return ReportBadInput(e);

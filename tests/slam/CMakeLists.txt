@@ -39,4 +39,17 @@ if(TARGET mrslam-bench-slam)
 [ \"$rc\" -eq 2 ] && printf '%s' \"$out\" | grep -qF '${reason}'"
         $<TARGET_FILE:mrslam-bench-slam>)
   endforeach()
+  # --logs: a folder without logs, and a malformed log, are bad input naming the file.
+  set(bench_logs_dir ${CMAKE_CURRENT_BINARY_DIR}/bench_logs)
+  file(MAKE_DIRECTORY ${bench_logs_dir}/empty ${bench_logs_dir}/malformed)
+  file(WRITE ${bench_logs_dir}/malformed/broken.log "FLASER 3 1.0 2.0\n")
+  foreach(case "empty;empty;no CARMEN log" "malformed;broken;broken.log:1")
+    list(GET case 0 folder)
+    list(GET case 1 log_name)
+    list(GET case 2 reason)
+    add_test(NAME "bench.mrslam-bench-slam --logs ${folder} exits with code 2 and names ${reason}"
+      COMMAND sh -c "out=$(\"$0\" --only ${log_name} --logs \"$1\" 2>&1); rc=$?; echo \"$out\"; \
+[ \"$rc\" -eq 2 ] && printf '%s' \"$out\" | grep -qF '${reason}'"
+        $<TARGET_FILE:mrslam-bench-slam> ${bench_logs_dir}/${folder})
+  endforeach()
 endif()

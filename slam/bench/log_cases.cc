@@ -1,0 +1,92 @@
+#include "slam/bench/log_cases.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "common/errors.h"
+#include "datasets/carmen_log.h"
+#include "datasets/offline_figures_json.h"
+#include "datasets/offline_slam.h"
+
+namespace mrslam {
+namespace slam {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string LogName(const fs::path& path) {
+  const std::string file = path.filename().string();
+  return file.substr(0, file.find('.'));
+}
+
+// "intel" selects intel-corrected.log.gz as well as a log named intel.log.
+bool Selected(const std::string& name, const std::vector<std::string>& only) {
+  if (only.empty()) return true;
+  return std::any_of(only.begin(), only.end(), [&](const std::string& wanted) {
+    return name == wanted || name.rfind(wanted + "-", 0) == 0;
+  });
+}
+
+bool IsLogFile(const fs::path& path) {
+  std::string file = path.filename().string();
+  if (file.size() > 3 && file.compare(file.size() - 3, 3, ".gz") == 0) {
+    file.resize(file.size() - 3);
+  }
+  const std::string extension = fs::path(file).extension().string();
+  return extension == ".log" || extension == ".clf";
+}
+
+std::vector<fs::path> FindLogs(const LogCaseOptions& options) {
+  std::error_code error;
+  std::vector<fs::path> logs;
+  for (const auto& entry : fs::directory_iterator(options.logs_dir, error)) {
+    if (!entry.is_regular_file() || !IsLogFile(entry.path())) continue;
+    if (!Selected(LogName(entry.path()), options.only)) continue;
+    logs.push_back(entry.path());
+  }
+  if (error) throw InputError(options.logs_dir + ": cannot list the folder: " + error.message());
+  if (logs.empty()) {
+    throw InputError(options.logs_dir + ": no CARMEN log (*.log, *.log.gz, *.clf) here" +
+                     (options.only.empty() ? "" : " of those --only names"));
+  }
+  std::sort(logs.begin(), logs.end());
+  return logs;
+}
+
+void PrintRow(const std::string& name, uint64_t seed, const datasets::OfflineSlamFigures& f) {
+  std::printf(
+      "%-15s seed %2lu %4d scans | ATE rmse %.3f m | RPE(1 m) %.3f m | RPE(10 m) %.3f m "
+      "(%.2f %%) | walls within 10 cm %.1f %% | scan median %.2f ms p95 %.2f ms | %ld loop "
+      "closures\n",
+      name.c_str(), static_cast<unsigned long>(seed), f.scans, f.ate.rmse, f.rpe_1m.translation,
+      f.rpe_10m.translation, f.rpe_10m_percent, 100.0 * f.wall_agreement, f.ms_median, f.ms_p95,
+      static_cast<long>(f.loop_closures));
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+nlohmann::json RunLogCases(const LogCaseOptions& options) {
+  nlohmann::json results = nlohmann::json::array();
+  for (const fs::path& path : FindLogs(options)) {
+    const datasets::CarmenLog log = datasets::ReadCarmenLog(path.string());
+    const std::vector<datasets::LogScan> scans = datasets::SelectStretch(log, 0.0, -1.0);
+    for (const uint64_t seed : options.seeds) {
+      datasets::OfflineSlamOptions run_options;
+      run_options.odometry.seed = seed;
+      const datasets::OfflineSlamRun run =
+          datasets::RunOfflineSlam(scans, log.has_real_odometry, run_options);
+      const datasets::OfflineSlamFigures figures = datasets::EvaluateOfflineSlam(run, run_options);
+      if (options.print) PrintRow(LogName(path), seed, figures);
+      nlohmann::json row = datasets::OfflineFiguresJson(log, figures);
+      row["scenario"] = "log:" + LogName(path);
+      row["seed"] = seed;
+      results.push_back(std::move(row));
+    }
+  }
+  return results;
+}
+
+}  // namespace slam
+}  // namespace mrslam
