@@ -130,7 +130,13 @@ LogScan ParseRobotLaser(const Fields& f, double* timestamp) {
   LogScan s;
   s.line = f.line;
   s.scan.angle_min = static_cast<float>(f.Number(2, "start angle"));
-  s.scan.angle_increment = static_cast<float>(f.Number(4, "angular resolution"));
+  const double resolution = f.Number(4, "angular resolution");
+  // The beams must turn counter-clockwise and cover at most one full turn.
+  if (!(resolution > 0.0) || (n - 1) * resolution > 2.0 * M_PI + 1e-6) {
+    f.Fail("angular resolution",
+           "must be > 0 rad and give at most 2 pi over " + std::to_string(n) + " beams");
+  }
+  s.scan.angle_increment = static_cast<float>(resolution);
   const double max_range = f.Number(5, "maximum range");
   if (!(max_range > 0.0)) f.Fail("maximum range", "must be > 0");
   s.scan.range_max = static_cast<float>(max_range);

@@ -175,6 +175,15 @@ TEST_CASE("ROBOTLASER1 carries its own geometry and range limit") {
   CHECK(s.reference_pose.angle() == Approx(0.3));
 }
 
+TEST_CASE("a ROBOTLASER1 resolution that does not turn counter-clockwise is an InputError") {
+  for (const char* resolution : {"0", "-0.01", "2.0"}) {
+    std::ostringstream line;
+    line << "ROBOTLASER1 0 -2.0 4.0 " << resolution << " 5.6 0.01 0 5 1 2 3 4 5 0";
+    line << " 1.0 2.0 0.3 0.9 2.0 0.3 0.1 0.0 0.2 0.1 0.0 12.5 host 12.5\n";
+    CHECK(ParseError(line.str()).find("test.log:1: ROBOTLASER1 angular resolution") == 0);
+  }
+}
+
 TEST_CASE("SelectStretch keeps the scans between two times") {
   std::string text;
   for (int i = 0; i < 5; ++i) text += Flaser(Ranges(180, 2), Rigid2(i, 0, 0), 10.0 + i);
