@@ -17,7 +17,8 @@ endif()
 enable_testing()
 
 # Coverage feedback for the code under test (the harnesses get -fsanitize=fuzzer below).
-set(MRSLAM_FUZZED_LIBRARIES mrslam_common mrslam_scenario mrslam_lcmio mrslam_merge)
+set(MRSLAM_FUZZED_LIBRARIES mrslam_common mrslam_scenario mrslam_lcmio mrslam_merge
+  mrslam_datasets)
 foreach(library ${MRSLAM_FUZZED_LIBRARIES})
   target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
@@ -61,6 +62,7 @@ mrslam_add_fuzzer(fuzz_map_image LIBS mrslam::common)
 mrslam_add_fuzzer(fuzz_grid_codec LIBS mrslam::common)
 mrslam_add_fuzzer(fuzz_lcm_decode LIBS mrslam::lcmio)
 mrslam_add_fuzzer(fuzz_merge_input LIBS mrslam::merge)
+mrslam_add_fuzzer(fuzz_carmen_log LIBS mrslam::datasets)
 
 # Regenerates the fuzz_lcm_decode seeds: make_lcm_seeds fuzz/corpus/fuzz_lcm_decode
 add_executable(make_lcm_seeds EXCLUDE_FROM_ALL make_lcm_seeds.cc)
