@@ -120,7 +120,7 @@ public final class SpyProbe {
       }
     }
     if (decoded == channels.length) return rows.toString();
-    lastTable = tableText(model, nameColumn, typeColumn);
+    lastTable = tableText(model, nameColumn, typeColumn, hzColumn);
     return null;
   }
 
@@ -134,11 +134,13 @@ public final class SpyProbe {
 
   private static String lastTable = "";
 
-  private static String tableText(TableModel model, int nameColumn, int typeColumn) {
+  private static String tableText(TableModel model, int nameColumn, int typeColumn,
+                                  int hzColumn) {
     StringBuilder text = new StringBuilder();
     for (int row = 0; row < model.getRowCount(); ++row) {
       text.append(model.getValueAt(row, nameColumn)).append('=')
-          .append(model.getValueAt(row, typeColumn)).append(' ');
+          .append(model.getValueAt(row, typeColumn)).append('@')
+          .append(String.valueOf(model.getValueAt(row, hzColumn)).trim()).append("Hz ");
     }
     return text.toString();
   }
