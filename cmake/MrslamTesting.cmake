@@ -52,7 +52,8 @@ function(mrslam_add_catch_test name area)
   catch_discover_tests(${name}
     TEST_PREFIX "${area}."
     TEST_SPEC "*"
-    EXTRA_ARGS ""
+    # A test spec that matches no test case (a name CMake split, say) fails instead of passing.
+    EXTRA_ARGS -w NoTests
     PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "${MRSLAM_SKIP_REGEX}")
 endfunction()
 

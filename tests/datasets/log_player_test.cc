@@ -134,7 +134,7 @@ std::string WriteLog(const fs::path& dir) {
   return path.string();
 }
 
-TEST_CASE("log team: starts at the stretches' reference poses; empty stretches are refused") {
+TEST_CASE("log team: starts at the stretches' reference poses and refuses empty stretches") {
   const fs::path dir = fs::temp_directory_path() / ("mrslam_log_team_" + std::to_string(getpid()));
   fs::create_directories(dir);
   WriteLog(dir);

@@ -83,7 +83,7 @@ TEST_CASE("decider converts a merged group's target into the robot's own map fra
   CHECK(cmd->point.y() == Approx(0.7).margin(0.06));
 }
 
-TEST_CASE("decider keeps and re-sends a followed target; a target given up twice is dropped",
+TEST_CASE("decider keeps and re-sends a followed target, a target given up twice is dropped",
           "[decide]") {
   Decider decider({"Jade"}, FastEnd());
   MapGroup jade{"Jade", RoomWithDoor(), {{"Jade", Rigid2::Identity()}}};

@@ -227,7 +227,7 @@ TEST_CASE("decision tree: a new target replaces the current one only when clearl
   CHECK(orders[jade].candidate == much_better);
 }
 
-TEST_CASE("decision tree: a robot whose frontier is gone gets a new one; none left, idle",
+TEST_CASE("decision tree: a robot whose frontier is gone gets a new one, none left, idle",
           "[decide]") {
   World w;
   const int jade = w.AddRobot("Jade", NavState::kOperation, {0, 0});

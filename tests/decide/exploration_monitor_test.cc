@@ -41,7 +41,7 @@ TEST_CASE("end detection waits for every live robot's map", "[decide]") {
   CHECK(monitor.Update(Round(2.0, 3, 3, 0)));
 }
 
-TEST_CASE("end detection: failed robots do not hold it up; all failed ends it", "[decide]") {
+TEST_CASE("end detection: failed robots do not hold it up, all failed ends it", "[decide]") {
   ExplorationMonitorOptions options;
   options.min_time_s = 0.0;
   options.confirm_rounds = 2;

@@ -34,7 +34,7 @@ TEST_CASE("groups: before any merge every robot is a group of its own", "[decide
   }
 }
 
-TEST_CASE("groups: merged robots share the merged map; the rest stay alone", "[decide]") {
+TEST_CASE("groups: merged robots share the merged map, the rest stay alone", "[decide]") {
   std::map<std::string, RobotTransform> transforms;
   transforms["Jade"] = {"Jade_Luna", true, Rigid2::Identity()};
   transforms["Luna"] = {"Jade_Luna", true, Rigid2(1.0, 2.0, M_PI / 2)};

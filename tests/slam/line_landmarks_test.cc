@@ -25,7 +25,7 @@ LineSegment SeenFrom(const Rigid2& pose, double phi, double c, double length = 2
   return segment;
 }
 
-TEST_CASE("a wall's pieces join one landmark; other walls and the other face start their own",
+TEST_CASE("a wall's pieces join one landmark, other walls and the other face start their own",
           "[slam][line_landmarks]") {
   LineLandmarkAssociator associator;
   PoseGraph graph;

@@ -303,7 +303,7 @@ TEST_CASE("scenario: malformed log robots are refused, naming the file and the k
         std::string::npos);
 }
 
-TEST_CASE("scenario: a team mixing log and simulated robots is refused; only logs skip the plan") {
+TEST_CASE("scenario: a team mixing log and simulated robots is refused, only logs skip the plan") {
   ScenarioDir dir;
   dir.Write("FLASER\n", "run.log");
   const std::string mixed =
