@@ -84,10 +84,18 @@ OfflineSlamRun RunOfflineSlam(const std::vector<LogScan>& scans, bool has_real_o
 
 double WallAgreement(const OccupancyGrid& map, const Rigid2& map_to_reference,
                      const OccupancyGrid& reference, double tolerance) {
-  // WallDistanceField takes every non-free cell for a wall: keep only the occupied ones.
-  OccupancyGrid walls(reference.geometry, kCellFree);
-  for (size_t i = 0; i < reference.cells.size(); ++i) {
-    if (reference.cells[i] == kCellOccupied) walls.cells[i] = kCellOccupied;
+  // WallDistanceField takes every non-free cell for a wall, and the grid's border too: keep
+  // only the occupied cells, in a grid grown by free cells beyond the tolerance.
+  const int pad = static_cast<int>(std::ceil(tolerance / reference.geometry.resolution)) + 2;
+  GridGeometry padded = reference.geometry;
+  padded.width += 2 * pad;
+  padded.height += 2 * pad;
+  padded.origin -= Eigen::Vector2d::Constant(pad * padded.resolution);
+  OccupancyGrid walls(padded, kCellFree);
+  for (int y = 0; y < reference.height(); ++y) {
+    for (int x = 0; x < reference.width(); ++x) {
+      if (reference.at(x, y) == kCellOccupied) walls.at(x + pad, y + pad) = kCellOccupied;
+    }
   }
   const std::vector<float> distance = slam::WallDistanceField(walls);
   size_t occupied = 0, agreeing = 0;
