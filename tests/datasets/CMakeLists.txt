@@ -22,7 +22,3 @@ mrslam_add_catch_test(datasets_real_log_test slam SOURCES real_log_test.cc
 # The log player of `mrslam run` on log robots (mrslam-logplay's library).
 mrslam_add_catch_test(datasets_log_player_test datasets SOURCES log_player_test.cc
   LIBS mrslam::datasets_play)
-
-# The log player of `mrslam run` on log robots (mrslam-logplay's library).
-mrslam_add_catch_test(datasets_log_player_test datasets SOURCES log_player_test.cc
-  LIBS mrslam::datasets_play)
