@@ -333,7 +333,8 @@ int Main(int argc, char** argv) {
                  "folder of real floor plans (default $MRSLAM_DATA_DIR/maps, else ../shared/maps)");
   app.add_option("--only", only,
                  "run only these cases: office, mit_building31, intel_lab, and with --logs the "
-                 "logs by name (intel, aces, ...)");
+                 "logs by name (intel, aces, ...)")
+      ->delimiter(',');
   std::string logs_dir;
   app.add_option("--logs", logs_dir,
                  "also run every CARMEN log in this folder, whole, with the default odometry "
