@@ -138,7 +138,7 @@ LogScan ParseRobotLaser(const Fields& f, double* timestamp) {
   }
   s.scan.angle_increment = static_cast<float>(resolution);
   const double max_range = f.Number(5, "maximum range");
-  if (!(max_range > 0.0)) f.Fail("maximum range", "must be > 0");
+  if (!(max_range > kMinRange)) f.Fail("maximum range", "must be > 0.01 m");
   s.scan.range_max = static_cast<float>(max_range);
   s.scan.ranges = Ranges(f, 9, n);
   for (long i = 0; i < m; ++i) f.Number(n + 10 + i, "remission " + std::to_string(i + 1));
@@ -192,7 +192,10 @@ void ApplyRangeLimits(double param_max, CarmenLog* log) {
       const float top = *std::max_element(s.scan.ranges.begin(), s.scan.ranges.end());
       scan_limit = std::nextafter(std::max(top, 0.0f), std::numeric_limits<float>::max());
     }
-    s.scan.range_max = static_cast<float>(scan_limit);
+    // A limit at or under the shortest valid reading leaves every reading "no return"; just
+    // above it says the same with ordered limits, which the SLAM relies on.
+    s.scan.range_max = std::max(static_cast<float>(scan_limit),
+                                std::nextafter(kMinRange, std::numeric_limits<float>::max()));
     s.scan.range_min = kMinRange;
     for (float r : s.scan.ranges) log->no_return_readings += slam::IsNoReturn(s.scan, r);
   }

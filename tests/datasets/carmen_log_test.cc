@@ -119,6 +119,23 @@ TEST_CASE("PARAM robot_front_laser_max caps the range") {
   CHECK(log.no_return_readings == 180);
 }
 
+TEST_CASE("a range limit under the shortest valid reading keeps the limits ordered") {
+  // Every reading is then "no return", and range_max stays above range_min.
+  for (const std::string& log_text :
+       {"PARAM robot_front_laser_max 0.005 1.0 b21 1.0\n" + Flaser(Ranges(180, 2.0), Rigid2(), 0),
+        Flaser(Ranges(180, 0.0), Rigid2(), 0)}) {
+    const CarmenLog log = Parse(log_text);
+    REQUIRE(log.scans.size() == 1);
+    const slam::LaserScan& scan = log.scans[0].scan;
+    CHECK(scan.range_max > scan.range_min);
+    for (float r : scan.ranges) CHECK_FALSE(slam::IsReturn(scan, r));
+  }
+  std::ostringstream robot_laser;
+  robot_laser << "ROBOTLASER1 0 -2.0 4.0 0.01 0.005 0.01 0 5 1 2 3 4 5 0";
+  robot_laser << " 1.0 2.0 0.3 0.9 2.0 0.3 0.1 0.0 0.2 0.1 0.0 12.5 host 12.5\n";
+  CHECK(ParseError(robot_laser.str()).find("test.log:1: ROBOTLASER1 maximum range") == 0);
+}
+
 TEST_CASE("repeated, zero or wrapping timestamps give times from the scan order") {
   for (const std::vector<double>& stamps :
        {std::vector<double>{1.13486e9, 1.13486e9, 1.13487e9}, std::vector<double>{0, 0, 0},
