@@ -22,6 +22,14 @@ std::string Number(const nlohmann::json& value, int precision, const std::string
   return out.str();
 }
 
+// object[key], or null when it is missing: a run that ended early (a crashed simulator) leaves
+// fields out, and a const json's operator[] on a missing key is undefined behaviour.
+const nlohmann::json& Field(const nlohmann::json& object, const char* key) {
+  static const nlohmann::json kMissing;
+  const auto it = object.find(key);
+  return it == object.end() ? kMissing : *it;
+}
+
 // Robot r's own coverage in one coverage_series sample (0 where the sample lacks it).
 double RobotCoverage(const nlohmann::json& sample, size_t r) {
   const nlohmann::json per_robot = sample.value("robots", nlohmann::json::array());
@@ -115,13 +123,13 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
         "| map kB/s |\n"
      << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : report.value("robots", nlohmann::json::array())) {
-    md << "| " << r.value("name", "?") << " | "
-       << (r["state"].is_string() ? r["state"].get<std::string>() : "–") << " | "
-       << Number(r["distance_m"], 1, " m") << " | " << Number(r["ate_rmse_m"], 1, " cm", 100.0)
-       << " | " << Number(r["coverage"], 1, " %", 100.0) << " | "
+    md << "| " << r.value("name", "?") << " | " << r.value("state", "–") << " | "
+       << Number(Field(r, "distance_m"), 1, " m") << " | "
+       << Number(Field(r, "ate_rmse_m"), 1, " cm", 100.0) << " | "
+       << Number(Field(r, "coverage"), 1, " %", 100.0) << " | "
        << (r.value("merged", false) ? "yes" : "no") << " | "
-       << Number(r.value("placement_error_m", nlohmann::json()), 1, " cm", 100.0) << " | "
-       << Number(r["map_kbps"], 2) << " |\n";
+       << Number(Field(r, "placement_error_m"), 1, " cm", 100.0) << " | "
+       << Number(Field(r, "map_kbps"), 2) << " |\n";
   }
   md << "\n";
   if (have_plot) md << "## Coverage over time\n\n![coverage](coverage.png)\n\n";

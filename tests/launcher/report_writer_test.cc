@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
@@ -71,6 +72,22 @@ TEST_CASE("coverage csv holds the series with a column per robot") {
   CHECK(first == "0,0,0,0");
   CHECK(second == "2.5,0.5,0.25,0.375");
   CHECK_FALSE(WriteCoverageCsv(report, "/nonexistent/never_written.csv"));
+}
+
+TEST_CASE("the markdown report of a run that ended early shows missing robot fields as dashes") {
+  // A crashed simulator leaves the robots with a name only.
+  const nlohmann::json report = {{"scenario", "small"},
+                                 {"end_reason", "sim_failed"},
+                                 {"robots", {{{"name", "Jade"}}, {{"name", "Luna"}}}}};
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "mrslam_report_writer_early_end";
+  std::filesystem::create_directories(dir);
+  WriteMarkdownReport(report, dir.string());
+  std::ifstream in(dir / "report.md");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove_all(dir);
+  CHECK(text.find("| Jade | – | – | – | – | no | – | – |") != std::string::npos);
+  CHECK(text.find("| Luna | – |") != std::string::npos);
 }
 
 TEST_CASE("plot ticks are 1, 2 or 5 times a power of ten and cover the range") {
