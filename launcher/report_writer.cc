@@ -123,12 +123,14 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
         "| map kB/s |\n"
      << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : report.value("robots", nlohmann::json::array())) {
-    md << "| " << r.value("name", "?") << " | " << r.value("state", "–") << " | "
+    const nlohmann::json& state = Field(r, "state");
+    md << "| " << r.value("name", "?") << " | "
+       << (state.is_string() ? state.get<std::string>() : "–") << " | "
        << Number(Field(r, "distance_m"), 1, " m") << " | "
        << Number(Field(r, "ate_rmse_m"), 1, " cm", 100.0) << " | "
        << Number(Field(r, "coverage"), 1, " %", 100.0) << " | "
-       << (r.value("merged", false) ? "yes" : "no") << " | "
-       << Number(Field(r, "placement_error_m"), 1, " cm", 100.0) << " | "
+       << (Field(r, "merged").is_boolean() && Field(r, "merged").get<bool>() ? "yes" : "no")
+       << " | " << Number(Field(r, "placement_error_m"), 1, " cm", 100.0) << " | "
        << Number(Field(r, "map_kbps"), 2) << " |\n";
   }
   md << "\n";

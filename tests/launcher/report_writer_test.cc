@@ -76,9 +76,10 @@ TEST_CASE("coverage csv holds the series with a column per robot") {
 
 TEST_CASE("the markdown report of a run that ended early shows missing robot fields as dashes") {
   // A crashed simulator leaves the robots with a name only.
-  const nlohmann::json report = {{"scenario", "small"},
-                                 {"end_reason", "sim_failed"},
-                                 {"robots", {{{"name", "Jade"}}, {{"name", "Luna"}}}}};
+  const nlohmann::json report = {
+      {"scenario", "small"},
+      {"end_reason", "sim_failed"},
+      {"robots", {{{"name", "Jade"}}, {{"name", "Luna"}, {"state", nullptr}}}}};
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / "mrslam_report_writer_early_end";
   std::filesystem::create_directories(dir);
