@@ -29,6 +29,15 @@ constexpr int kNoReturnDominance = 10;
 constexpr double kOdometryTolerance = 0.01;  // m and rad
 // Shorter readings are a laser's error codes (0), not distances: invalid.
 constexpr float kMinRange = 0.01f;  // m
+// No laser measures this far; a larger length is a corrupt field, and it would overflow the
+// float a scan stores.
+constexpr double kMaxLength = 1e5;  // m
+
+std::string FormatBound(double bound) {
+  std::ostringstream text;
+  text << bound;
+  return text.str();
+}
 
 // One line split into fields, with what an error message needs to name it.
 struct Fields {
@@ -58,6 +67,17 @@ struct Fields {
     if (!std::isfinite(value)) Fail(field, "not finite: '" + text + "'");
     return value;
   }
+  // A distance or an angle the scan stores as a float.
+  float Bounded(size_t index, const std::string& field, double bound) const {
+    const double value = Number(index, field);
+    if (std::fabs(value) > bound) {
+      Fail(field, "beyond +-" + FormatBound(bound) + ": '" + values[index] + "'");
+    }
+    return static_cast<float>(value);
+  }
+  float Length(size_t index, const std::string& field) const {
+    return Bounded(index, field, kMaxLength);
+  }
   long Count(size_t index, const std::string& field) const {
     const double value = Number(index, field);
     if (value < 0 || value > kMaxBeams || value != std::floor(value)) {
@@ -82,7 +102,7 @@ std::vector<std::string> Split(const std::string& line) {
 std::vector<float> Ranges(const Fields& f, size_t first, long count) {
   std::vector<float> ranges(count);
   for (long i = 0; i < count; ++i) {
-    ranges[i] = static_cast<float>(f.Number(first + i, "range " + std::to_string(i + 1)));
+    ranges[i] = f.Length(first + i, "range " + std::to_string(i + 1));
   }
   return ranges;
 }
@@ -129,7 +149,7 @@ LogScan ParseRobotLaser(const Fields& f, double* timestamp) {
   CheckTail(f, pose_index + 11, n);
   LogScan s;
   s.line = f.line;
-  s.scan.angle_min = static_cast<float>(f.Number(2, "start angle"));
+  s.scan.angle_min = f.Bounded(2, "start angle", 2.0 * M_PI);
   const double resolution = f.Number(4, "angular resolution");
   // The beams must turn counter-clockwise and cover at most one full turn.
   if (!(resolution > 0.0) || (n - 1) * resolution > 2.0 * M_PI + 1e-6) {
@@ -137,7 +157,7 @@ LogScan ParseRobotLaser(const Fields& f, double* timestamp) {
            "must be > 0 rad and give at most 2 pi over " + std::to_string(n) + " beams");
   }
   s.scan.angle_increment = static_cast<float>(resolution);
-  const double max_range = f.Number(5, "maximum range");
+  const double max_range = f.Length(5, "maximum range");
   if (!(max_range > kMinRange)) f.Fail("maximum range", "must be > 0.01 m");
   s.scan.range_max = static_cast<float>(max_range);
   s.scan.ranges = Ranges(f, 9, n);
@@ -152,7 +172,7 @@ LogScan ParseRobotLaser(const Fields& f, double* timestamp) {
 // The value of PARAM robot_front_laser_max, the laser's configured maximum, if present.
 void ReadParam(const Fields& f, double* laser_max) {
   if (f.values.size() < 3 || f.values[1] != "robot_front_laser_max") return;
-  const double value = f.Number(2, "robot_front_laser_max");
+  const double value = f.Length(2, "robot_front_laser_max");
   if (value > 0.0) *laser_max = value;
 }
 

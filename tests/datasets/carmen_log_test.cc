@@ -276,6 +276,17 @@ TEST_CASE("NaN, inf and unparsable numbers are InputErrors naming the field") {
   CHECK(ParseError(bad_stamp).find("test.log:1: FLASER timestamp: not a number") == 0);
 }
 
+TEST_CASE("lengths no float can hold are InputErrors naming the field") {
+  std::string message = ParseError("PARAM robot_front_laser_max 2.6e66 1.0 b21 1.0\n" +
+                                   Flaser(Ranges(180, 2.0), Rigid2(), 1.0));
+  CHECK(message.find("test.log:1: PARAM robot_front_laser_max: beyond +-100000") == 0);
+
+  std::string huge_range = Flaser(Ranges(180, 2.0), Rigid2(), 1.0);
+  huge_range.replace(huge_range.find(" 2 "), 3, " 1e40 ");
+  message = ParseError(huge_range);
+  CHECK(message.find("test.log:1: FLASER range 1: beyond +-100000: '1e40'") == 0);
+}
+
 }  // namespace
 }  // namespace datasets
 }  // namespace mrslam
