@@ -38,6 +38,7 @@ file(CONFIGURE OUTPUT ${generated_dir}/fuzz_lcm_types.h CONTENT
 
 set(MRSLAM_FUZZ_CORPUS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set(MRSLAM_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz.<target> ctest runs its fuzzer")
+set(MRSLAM_FUZZ_SEED 1 CACHE STRING "libFuzzer seed of the fuzz.<target> ctests; 0 picks one")
 
 function(mrslam_add_fuzzer name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
@@ -52,6 +53,7 @@ function(mrslam_add_fuzzer name)
       -DCORPUS=${MRSLAM_FUZZ_CORPUS_DIR}/${name}
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runs/${name}
       -DSECONDS=${MRSLAM_FUZZ_SECONDS}
+      -DSEED=${MRSLAM_FUZZ_SEED}
       -DDICT=${CMAKE_CURRENT_SOURCE_DIR}/${name}.dict
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
   set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 300 LABELS fuzz)

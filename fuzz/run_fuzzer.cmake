@@ -1,6 +1,8 @@
 # Runs one libFuzzer binary for a bounded time on a copy of its seed corpus, so that the
 # source tree is never written. Fails when the fuzzer finds a crash, leak, timeout or OOM.
-#   cmake -DFUZZER=bin -DCORPUS=dir -DWORK_DIR=dir -DSECONDS=n [-DDICT=file] -P run_fuzzer.cmake
+# A fixed seed makes a red run repeatable from its log; a seed of 0 lets libFuzzer pick one.
+#   cmake -DFUZZER=bin -DCORPUS=dir -DWORK_DIR=dir -DSECONDS=n [-DSEED=n] [-DDICT=file]
+#         -P run_fuzzer.cmake
 foreach(var FUZZER CORPUS WORK_DIR SECONDS)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_fuzzer.cmake: -D${var}=... is required")
@@ -13,12 +15,15 @@ if(NOT seeds)
   message(FATAL_ERROR "run_fuzzer.cmake: no seeds in ${CORPUS}")
 endif()
 file(COPY ${seeds} DESTINATION ${WORK_DIR}/corpus)
+if(NOT DEFINED SEED)
+  set(SEED 1)
+endif()
 set(dict_args "")
 if(DEFINED DICT AND EXISTS "${DICT}")
   set(dict_args -dict=${DICT})
 endif()
 execute_process(
-  COMMAND ${FUZZER} -max_total_time=${SECONDS} -rss_limit_mb=2048 -timeout=60
+  COMMAND ${FUZZER} -max_total_time=${SECONDS} -seed=${SEED} -rss_limit_mb=2048 -timeout=60
           -print_final_stats=1 ${dict_args} -artifact_prefix=${WORK_DIR}/artifacts/
           ${WORK_DIR}/corpus
   RESULT_VARIABLE result)
