@@ -4,7 +4,6 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -13,6 +12,7 @@
 #include "datasets/log_player.h"
 #include "datasets/log_team.h"
 #include "lcmio/node.h"
+#include "sim/app/clock_owner.h"
 #include "sim/app/clock_server.h"
 #include "sim/app/sensor_publisher.h"
 #include "sim/scenario/scenario.h"
@@ -20,15 +20,7 @@
 namespace mrslam::datasets {
 namespace {
 
-struct LogPlayArgs {
-  std::string scenario_path;
-  std::optional<uint64_t> seed;
-  std::optional<double> time_limit;
-  double realtime_factor = 0.0;  // 0: lockstep
-  std::vector<std::string> expect;
-  std::string summary_path;
-  lcmio::NodeOptions node;
-};
+using LogPlayArgs = sim::ClockOwnerArgs;
 
 std::vector<std::string> RobotNames(const std::vector<LogRobot>& team) {
   std::vector<std::string> names;
@@ -41,17 +33,16 @@ class LogPlayProcess {
   LogPlayProcess(const LogPlayArgs& args, const sim::Scenario& scenario, std::vector<LogRobot> team)
       : args_(args),
         scenario_(scenario),
-        node_(NodeOptions(args)),
-        clock_(ClockOptions(args, scenario), &node_),
+        node_(sim::ClockOwnerNodeOptions(args)),
+        clock_(sim::ClockOwnerClockOptions(args, scenario, "logplay"), &node_),
         publisher_(RobotNames(team), &node_),
         player_(std::move(team), ReadLogPlayerOptions(scenario.logplay, scenario.path)) {}
 
   int Run() {
     lcmio::InstallStopSignalHandlers();
     if (!clock_.WaitForExpected()) return Finish("interrupted", 130);
-    const int64_t period_us = static_cast<int64_t>(std::llround(scenario_.sim.tick_period * 1e6));
-    const double limit_s = args_.time_limit.value_or(scenario_.time_limit);
-    const int64_t limit_us = static_cast<int64_t>(std::llround(limit_s * 1e6));
+    const int64_t period_us = sim::TickPeriodUs(scenario_);
+    const int64_t limit_us = sim::TimeLimitUs(args_, scenario_);
     sim::SensorOutput output;
     for (int64_t tick = 0;; ++tick) {
       utime_ = tick * period_us;
@@ -68,23 +59,6 @@ class LogPlayProcess {
   }
 
  private:
-  static lcmio::NodeOptions NodeOptions(const LogPlayArgs& args) {
-    lcmio::NodeOptions o = args.node;
-    o.name = "sim";      // the run's clock owner, as the launcher and monitor know it
-    o.lockstep = false;  // the clock, not a participant
-    return o;
-  }
-  static sim::ClockServerOptions ClockOptions(const LogPlayArgs& args, const sim::Scenario& s) {
-    sim::ClockServerOptions o;
-    o.owner = "logplay";
-    o.participant_timeout_s = s.sim.participant_timeout;
-    o.startup_timeout_s = s.sim.startup_timeout;
-    o.realtime_factor = args.realtime_factor;
-    o.period_us = static_cast<int64_t>(std::llround(s.sim.tick_period * 1e6));
-    o.expect = args.expect;
-    return o;
-  }
-
   nlohmann::json RobotSummary(int i) const {
     const LogRobot& r = player_.robot(i);
     const Rigid2 start = r.scans.front().reference_pose;
@@ -104,19 +78,11 @@ class LogPlayProcess {
     std::cerr << "logplay: run ended (" << reason << ") at t=" << utime_ * 1e-6 << " s after "
               << ticks_ << " ticks\n";
     if (args_.summary_path.empty()) return code;
-    nlohmann::json summary;
-    summary["end_reason"] = reason;
-    summary["sim_time_s"] = utime_ * 1e-6;
-    summary["ticks"] = ticks_;
-    summary["resent_ticks"] = clock_.resent_ticks();
-    summary["dropped_participants"] = clock_.dropped();
-    summary["foreign_messages"] = node_.counters().foreign_run;
-    summary["decode_errors"] = node_.counters().decode_errors;
-    summary["wrong_robot_messages"] = node_.counters().wrong_robot;
+    nlohmann::json summary = sim::ClockOwnerSummary(reason, utime_ * 1e-6, ticks_, clock_, node_);
     nlohmann::json robots = nlohmann::json::array();
     for (int i = 0; i < player_.num_robots(); ++i) robots.push_back(RobotSummary(i));
     summary["robots"] = robots;
-    std::ofstream(args_.summary_path) << summary.dump(2) << "\n";
+    sim::WriteSummary(args_.summary_path, summary);
     return code;
   }
 
@@ -137,18 +103,10 @@ int main(int argc, char** argv) {
   using namespace mrslam;
   datasets::LogPlayArgs args;
   CLI::App app{"mrslam-logplay: a scenario's log robots played on LCM, in place of mrslam-sim"};
-  app.add_option("scenario", args.scenario_path, "Scenario YAML file")->required();
-  app.add_option("--seed", args.seed, "Override the scenario's seed (drifting odometry)");
-  app.add_option("--time-limit", args.time_limit, "Override the scenario's time limit (sim s)");
-  app.add_option("--realtime", args.realtime_factor,
-                 "Pace to the wall clock at this factor instead of lockstep");
-  app.add_option("--expect", args.expect, "Participants to wait for before the first tick")
-      ->delimiter(',');
-  app.add_option("--summary", args.summary_path, "Write a JSON summary here at the end");
-  lcmio::AddNodeOptions(app, &args.node);
+  sim::AddClockOwnerOptions("Override the scenario's seed (drifting odometry)", &app, &args);
   CLI11_PARSE(app, argc, argv);
 
-  try {
+  return sim::RunClockOwner("mrslam-logplay", [&args] {
     sim::Scenario scenario = sim::LoadScenario(args.scenario_path);
     if (!scenario.log_robots()) {
       throw InputError(args.scenario_path +
@@ -159,11 +117,5 @@ int main(int argc, char** argv) {
     std::vector<datasets::LogRobot> team = datasets::LoadLogTeam(scenario, scenario.seed);
     datasets::LogPlayProcess process(args, scenario, std::move(team));
     return process.Run();
-  } catch (const InputError& e) {
-    std::cerr << "mrslam-logplay: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "mrslam-logplay: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -1,8 +1,9 @@
 # The LCM side shared by the processes that own the run's clock (mrslam-sim, mrslam-logplay):
-# the clock server and the sensor channels' publisher.
-add_library(mrslam_sim_lcm clock_server.cc sensor_publisher.cc)
+# the clock server, the sensor channels' publisher, and their shared command line and summary.
+add_library(mrslam_sim_lcm clock_owner.cc clock_server.cc sensor_publisher.cc)
 target_include_directories(mrslam_sim_lcm PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(mrslam_sim_lcm PUBLIC mrslam::sim_clock mrslam::lcmio)
+target_link_libraries(mrslam_sim_lcm PUBLIC mrslam::sim_clock mrslam::lcmio mrslam::scenario
+  nlohmann_json::nlohmann_json CLI11::CLI11)
 add_library(mrslam::sim_lcm ALIAS mrslam_sim_lcm)
 
 if(NOT TARGET mrslam_sim_world)

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <fstream>
 #include <iostream>
 #include <mrslam/exploration_status_t.hpp>
 #include <mrslam/robot_status_t.hpp>
@@ -15,6 +14,7 @@
 #include "common/errors.h"
 #include "lcmio/channels.h"
 #include "lcmio/node.h"
+#include "sim/app/clock_owner.h"
 #include "sim/app/clock_server.h"
 #include "sim/app/sensor_publisher.h"
 #include "sim/scenario/scenario.h"
@@ -52,15 +52,8 @@ WorldOptions WorldOptionsFrom(const Scenario& s) {
   return o;
 }
 
-struct SimArgs {
-  std::string scenario_path;
-  std::optional<uint64_t> seed;
-  std::optional<double> time_limit;
-  double realtime_factor = 0.0;  // 0: lockstep
+struct SimArgs : ClockOwnerArgs {
   std::string controller = "none";
-  std::vector<std::string> expect;
-  std::string summary_path;
-  lcmio::NodeOptions node;
 };
 
 class SimProcess {
@@ -69,8 +62,8 @@ class SimProcess {
       : args_(args),
         scenario_(std::move(scenario)),
         world_(scenario_.floor_plan, MakeSpecs(scenario_), WorldOptionsFrom(scenario_)),
-        node_(MakeNodeOptions(args)),
-        clock_(MakeClockOptions(args_, scenario_), &node_),
+        node_(ClockOwnerNodeOptions(args)),
+        clock_(ClockOwnerClockOptions(args_, scenario_, "sim"), &node_),
         publisher_(RobotNames(scenario_), &node_) {
     for (int i = 0; i < world_.num_robots(); ++i) {
       const RobotSpec& spec = world_.spec(i);
@@ -95,8 +88,8 @@ class SimProcess {
   int Run() {
     lcmio::InstallStopSignalHandlers();
     if (!clock_.WaitForExpected()) return Finish("interrupted", 130);
-    const int64_t period_us = static_cast<int64_t>(std::llround(scenario_.sim.tick_period * 1e6));
-    const int64_t limit_us = static_cast<int64_t>(std::llround(time_limit() * 1e6));
+    const int64_t period_us = TickPeriodUs(scenario_);
+    const int64_t limit_us = TimeLimitUs(args_, scenario_);
     SensorOutput output;
     for (int64_t tick = 0;; ++tick) {
       const int64_t utime = tick * period_us;
@@ -126,28 +119,11 @@ class SimProcess {
     }
     return specs;
   }
-  static lcmio::NodeOptions MakeNodeOptions(const SimArgs& args) {
-    lcmio::NodeOptions o = args.node;
-    o.name = "sim";
-    o.lockstep = false;  // the sim is the clock, not a participant
-    return o;
-  }
-  static ClockServerOptions MakeClockOptions(const SimArgs& args, const Scenario& s) {
-    ClockServerOptions o;
-    o.owner = "sim";
-    o.participant_timeout_s = s.sim.participant_timeout;
-    o.startup_timeout_s = s.sim.startup_timeout;
-    o.realtime_factor = args.realtime_factor;
-    o.period_us = static_cast<int64_t>(std::llround(s.sim.tick_period * 1e6));
-    o.expect = args.expect;
-    return o;
-  }
   static std::vector<std::string> RobotNames(const Scenario& s) {
     std::vector<std::string> names;
     for (const auto& r : s.robots) names.push_back(r.name);
     return names;
   }
-  double time_limit() const { return args_.time_limit.value_or(scenario_.time_limit); }
 
   // The built-in controllers drive from the latest scan and true pose.
   void Remember(const SensorOutput& output) {
@@ -200,33 +176,22 @@ class SimProcess {
     const double sim_time = world_.time_s();
     std::cerr << "sim: run ended (" << reason << ") at t=" << sim_time << " s after " << ticks_
               << " ticks\n";
-    if (!args_.summary_path.empty()) {
-      nlohmann::json summary;
-      summary["end_reason"] = reason;
-      summary["sim_time_s"] = sim_time;
-      summary["ticks"] = ticks_;
-      summary["resent_ticks"] = clock_.resent_ticks();
-      summary["dropped_participants"] = clock_.dropped();
-      summary["foreign_messages"] = node_.counters().foreign_run;
-      summary["decode_errors"] = node_.counters().decode_errors;
-      summary["wrong_robot_messages"] = node_.counters().wrong_robot;
-      summary["rays_cast"] = world_.rays_cast();
-      nlohmann::json robots = nlohmann::json::array();
-      for (int i = 0; i < world_.num_robots(); ++i) {
-        const Rigid2 pose = world_.TruePose(i);
-        robots.push_back(
-            {{"name", world_.spec(i).name},
-             {"distance_m", world_.stats(i).distance_travelled},
-             {"collisions", world_.stats(i).collisions},
-             {"active", world_.IsActive(i)},
-             {"start",
-              {world_.spec(i).start.x(), world_.spec(i).start.y(), world_.spec(i).start.angle()}},
-             {"final_pose", {pose.x(), pose.y(), pose.angle()}}});
-      }
-      summary["robots"] = robots;
-      std::ofstream out(args_.summary_path);
-      out << summary.dump(2) << "\n";
+    if (args_.summary_path.empty()) return code;
+    nlohmann::json summary = ClockOwnerSummary(reason, sim_time, ticks_, clock_, node_);
+    summary["rays_cast"] = world_.rays_cast();
+    nlohmann::json robots = nlohmann::json::array();
+    for (int i = 0; i < world_.num_robots(); ++i) {
+      const Rigid2 pose = world_.TruePose(i);
+      const Rigid2& start = world_.spec(i).start;
+      robots.push_back({{"name", world_.spec(i).name},
+                        {"distance_m", world_.stats(i).distance_travelled},
+                        {"collisions", world_.stats(i).collisions},
+                        {"active", world_.IsActive(i)},
+                        {"start", {start.x(), start.y(), start.angle()}},
+                        {"final_pose", {pose.x(), pose.y(), pose.angle()}}});
     }
+    summary["robots"] = robots;
+    WriteSummary(args_.summary_path, summary);
     return code;
   }
 
@@ -251,21 +216,13 @@ int main(int argc, char** argv) {
   using namespace mrslam;
   sim::SimArgs args;
   CLI::App app{"mrslam-sim: the simulated world of a scenario, on LCM"};
-  app.add_option("scenario", args.scenario_path, "Scenario YAML file")->required();
-  app.add_option("--seed", args.seed, "Override the scenario's seed");
-  app.add_option("--time-limit", args.time_limit, "Override the scenario's time limit (sim s)");
-  app.add_option("--realtime", args.realtime_factor,
-                 "Pace to the wall clock at this factor instead of lockstep");
+  sim::AddClockOwnerOptions("Override the scenario's seed", &app, &args);
   app.add_option("--controller", args.controller,
                  "Built-in controller for robots without a route: none or wander")
       ->check(CLI::IsMember({"none", "wander"}));
-  app.add_option("--expect", args.expect, "Participants to wait for before the first tick")
-      ->delimiter(',');
-  app.add_option("--summary", args.summary_path, "Write a JSON summary here at the end");
-  lcmio::AddNodeOptions(app, &args.node);
   CLI11_PARSE(app, argc, argv);
 
-  try {
+  return sim::RunClockOwner("mrslam-sim", [&args] {
     sim::Scenario scenario = sim::LoadScenario(args.scenario_path);
     if (scenario.log_robots()) {
       throw InputError(args.scenario_path +
@@ -274,11 +231,5 @@ int main(int argc, char** argv) {
     if (args.seed) scenario.seed = *args.seed;
     sim::SimProcess process(args, std::move(scenario));
     return process.Run();
-  } catch (const InputError& e) {
-    std::cerr << "mrslam-sim: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "mrslam-sim: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -189,4 +189,21 @@ TEST_CASE("robot isolation: the sim obeys commands of its own run and robot name
   fs::remove_all(dir);
 }
 
+TEST_CASE("a summary the sim cannot write fails the sim, naming the path") {
+  const fs::path dir = OneRobotScenario("lockstep_summary", "summary", "time_limit: 0.5\n");
+  // A directory where the summary file must go cannot be written, even by root.
+  const fs::path summary = dir / "summary.json";
+  fs::create_directories(summary);
+  const std::string command = std::string(MRSLAM_BINARY_DIR) + "/bin/mrslam-sim '" +
+                              (dir / "s.yaml").string() + "' --summary='" + summary.string() +
+                              "' --lcm-url='" + lcmio::ResolveLcmUrl("") + "' --run-id=7 2> '" +
+                              (dir / "stderr.txt").string() + "'";
+  const int code = WaitExit(StartProgram({"/bin/sh", "-c", command}));
+  CHECK(code == 1);
+  std::ifstream err(dir / "stderr.txt");
+  const std::string text((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  CHECK(text.find("mrslam-sim: cannot write the summary " + summary.string()) != std::string::npos);
+  fs::remove_all(dir);
+}
+
 }  // namespace
