@@ -2,39 +2,50 @@
 // show when someone runs it.
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
-#include "common/errors.h"
 #include "sim/scenario/scenario.h"
+#include "tests/data_dir.h"
 
 namespace mrslam::sim {
 namespace {
 
-TEST_CASE("scenario: every shipped scenario loads") {
-  const std::filesystem::path dir = std::filesystem::path(MRSLAM_SOURCE_DIR) / "scenarios";
-  int loaded = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+namespace fs = std::filesystem;
+
+// The shipped scenarios whose robots play recorded logs (log_robots) or are simulated.
+std::vector<fs::path> ShippedScenarios(bool log_robots) {
+  std::vector<fs::path> paths;
+  for (const auto& entry : fs::directory_iterator(fs::path(MRSLAM_SOURCE_DIR) / "scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
-    INFO(entry.path().string());
-    Scenario scenario;
-    try {
-      scenario = LoadScenario(entry.path().string());
-    } catch (const InputError& e) {
-      // A log scenario (real_*.yaml) needs the data directory, which is not in the repository.
-      const std::string message = e.what();
-      const bool needs_data = message.find(".log'") != std::string::npos &&
-                              !std::filesystem::exists(DataDirectory() + "/logs");
-      if (needs_data) {
-        ++loaded;
-        continue;
-      }
-      FAIL(message);
-    }
-    CHECK_FALSE(scenario.name.empty());
-    CHECK_FALSE(scenario.robots.empty());
-    ++loaded;
+    std::ifstream in(entry.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if ((text.find("log: data:") != std::string::npos) == log_robots) paths.push_back(entry.path());
   }
-  CHECK(loaded >= 11);
+  return paths;
+}
+
+void CheckLoads(const fs::path& path) {
+  INFO(path.string());
+  const Scenario scenario = LoadScenario(path.string());
+  CHECK_FALSE(scenario.name.empty());
+  CHECK_FALSE(scenario.robots.empty());
+}
+
+TEST_CASE("scenario: every shipped simulated scenario loads") {
+  const std::vector<fs::path> paths = ShippedScenarios(false);
+  for (const fs::path& path : paths) CheckLoads(path);
+  CHECK_FALSE(paths.empty());
+}
+
+// A log scenario reads its logs from the data directory, which is not in the repository.
+TEST_CASE("scenario: every shipped log scenario loads its logs") {
+  if (testing::SkipWithoutData("logs")) return;
+  const std::vector<fs::path> paths = ShippedScenarios(true);
+  for (const fs::path& path : paths) CheckLoads(path);
+  CHECK_FALSE(paths.empty());
 }
 
 }  // namespace
