@@ -10,10 +10,11 @@ PACKAGES="
   catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev zlib1g-dev
   iproute2 util-linux
   openjdk-17-jre libjchart2d-java libzstd-jni-java xvfb xauth fonts-dejavu-core
-  clang-14 libclang-rt-14-dev llvm-14
+  clang-14 libclang-rt-14-dev llvm-14 universal-ctags python3
 "
 # clang-14 + libclang-rt-14-dev: libFuzzer, ASan and UBSan for scripts/sanitize-test;
 # llvm-14: its llvm-symbolizer, without which sanitizer reports carry no file:line.
+# universal-ctags + python3: tools/function-lengths, whose ctest holds the function-size rule.
 # zlib1g-dev: datasets/ reads the gzip-compressed CARMEN laser logs.
 # openjdk-17-jre (the JRE with the X11 toolkit), libjchart2d-java and fonts-dejavu-core:
 # `mrslam spy` runs lcm-spy, a Swing window whose classpath needs jchart2d.jar;
