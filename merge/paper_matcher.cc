@@ -438,6 +438,403 @@ Pose LocalSearch(const ClassifiedGrid& a, const SampledCells& samples, const Pos
   return best;
 }
 
+// Wall-clock and CPU time of one Match call, and the CPU time of each of its stages.
+class MatchClock {
+ public:
+  MatchClock() : start_(std::chrono::steady_clock::now()), cpu_start_(ThreadCpuMs()) {
+    stage_start_ = cpu_start_;
+  }
+
+  void EndStage(int index, MergeResult* r) {
+    const double now = ThreadCpuMs();
+    r->stage_ms[index] = now - stage_start_;
+    stage_start_ = now;
+  }
+
+  void Stamp(MergeResult* r) const {
+    r->time_ms = ElapsedMs(start_);
+    r->cpu_ms = ThreadCpuMs() - cpu_start_;
+  }
+
+  // Marks `r` rejected and returns a stamped copy, for the early exits of Match.
+  MergeResult Reject(RejectReason reason, std::string detail, MergeResult* r) const {
+    r->accepted = false;
+    r->reason = reason;
+    r->detail = std::move(detail);
+    Stamp(r);
+    return *r;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+  double cpu_start_;
+  double stage_start_;
+};
+
+// Stage 2's output: A's descriptors, and B's turned by each sector shift.
+struct CornerDescriptors {
+  std::vector<Descriptor> a;
+  std::vector<std::vector<Descriptor>> b_turned;  // [shift + shifts][corner of B]
+  int shifts = 0;
+};
+
+// B's descriptors are also turned by +-sector_search sectors to absorb orientation
+// quantisation.
+CornerDescriptors DescribeCorners(const CylindricalDescriptor& descriptor, const ClassifiedGrid& a,
+                                  const std::vector<Corner>& corners_a, const ClassifiedGrid& b,
+                                  const std::vector<Corner>& corners_b, int sector_search) {
+  CornerDescriptors d;
+  d.a = descriptor.DescribeAll(a, corners_a);
+  d.shifts = std::max(0, std::min(16, sector_search));
+  const std::vector<Descriptor> base_b = descriptor.DescribeAll(b, corners_b);
+  d.b_turned.resize(2 * d.shifts + 1);
+  for (int k = -d.shifts; k <= d.shifts; ++k) {
+    std::vector<Descriptor>& turned = d.b_turned[k + d.shifts];
+    turned.reserve(base_b.size());
+    for (const Descriptor& one : base_b) turned.push_back(descriptor.RotateSectors(one, k));
+  }
+  return d;
+}
+
+// Copies the bit planes of `descriptors` to `flat` from `offset` on: per descriptor, its
+// occupied words then its free words, so that the candidate loop reads them contiguously.
+void CopyBitPlanes(const std::vector<Descriptor>& descriptors, int words, size_t offset,
+                   std::vector<uint64_t>* flat) {
+  const int stride = 2 * words;
+  for (size_t i = 0; i < descriptors.size(); ++i) {
+    uint64_t* dst = flat->data() + offset + i * stride;
+    for (int w = 0; w < words; ++w) {
+      dst[w] = descriptors[i].occupied[w];
+      dst[words + w] = descriptors[i].free[w];
+    }
+  }
+}
+
+// Bins whose classes differ between two flat descriptors.
+inline int FlatMismatches(const uint64_t* x, const uint64_t* y, int words) {
+  int m = 0;
+  if (words == 4) {  // the default 8 rings: unrolled
+    m = __builtin_popcountll((x[0] ^ y[0]) | (x[4] ^ y[4])) +
+        __builtin_popcountll((x[1] ^ y[1]) | (x[5] ^ y[5])) +
+        __builtin_popcountll((x[2] ^ y[2]) | (x[6] ^ y[6])) +
+        __builtin_popcountll((x[3] ^ y[3]) | (x[7] ^ y[7]));
+  } else {
+    for (int w = 0; w < words; ++w) {
+      m += __builtin_popcountll((x[w] ^ y[w]) | (x[words + w] ^ y[words + w]));
+    }
+  }
+  return m;
+}
+
+bool MoreSimilar(const Candidate& x, const Candidate& y) { return x.similarity > y.similarity; }
+
+// Stage 3: the descriptor pairs above the candidate similarity (Eq. 2), best first per corner
+// of B.
+class CandidateFinder {
+ public:
+  CandidateFinder(const CylindricalDescriptor& descriptor, const CornerDescriptors& descriptors,
+                  const std::vector<Corner>& corners_a, const std::vector<Corner>& corners_b,
+                  const PaperMatcherOptions& options)
+      : corners_a_(corners_a),
+        corners_b_(corners_b),
+        shifts_(descriptors.shifts),
+        num_shifts_(descriptors.b_turned.size()),
+        bins_(descriptor.bins()),
+        words_(descriptor.words()),
+        stride_(2 * words_),
+        max_mismatch_(static_cast<int>(std::ceil((1.0 - options.candidate_similarity) * bins_)) -
+                      1),
+        keep_per_corner_(options.max_candidates_per_corner),
+        sector_(2.0 * M_PI / kDescriptorSectors) {
+    flat_a_.resize(descriptors.a.size() * stride_);
+    CopyBitPlanes(descriptors.a, words_, 0, &flat_a_);
+    flat_b_.resize(num_shifts_ * corners_b.size() * stride_);
+    for (size_t k = 0; k < num_shifts_; ++k) {
+      CopyBitPlanes(descriptors.b_turned[k], words_, k * corners_b.size() * stride_, &flat_b_);
+    }
+  }
+
+  std::vector<Candidate> FindAll() const {
+    std::vector<Candidate> candidates;
+    std::vector<Candidate> per_corner;
+    for (size_t j = 0; j < corners_b_.size(); ++j) {
+      per_corner.clear();
+      FindForCornerOfB(j, &per_corner);
+      candidates.insert(candidates.end(), per_corner.begin(), per_corner.end());
+    }
+    return candidates;
+  }
+
+ private:
+  void FindForCornerOfB(size_t j, std::vector<Candidate>* per_corner) const {
+    const uint64_t* pb[2 * 16 + 1];
+    for (size_t k = 0; k < num_shifts_; ++k) {
+      pb[k] = flat_b_.data() + (k * corners_b_.size() + j) * stride_;
+    }
+    // With a per-corner limit, a pair must beat the worst one kept so far.
+    int limit = max_mismatch_;
+    for (size_t i = 0; i < corners_a_.size(); ++i) {
+      const uint64_t* da = flat_a_.data() + i * stride_;
+      int best = bins_ + 1, best_k = 0;
+      for (size_t k = 0; k < num_shifts_; ++k) {
+        const int m = FlatMismatches(da, pb[k], words_);
+        if (m < best) {
+          best = m;
+          best_k = static_cast<int>(k) - shifts_;
+        }
+      }
+      if (best > limit) continue;
+      const Candidate c = MakeCandidate(i, j, best, best_k);
+      if (keep_per_corner_ <= 0) {
+        per_corner->push_back(c);
+      } else {
+        KeepIfAmongBest(c, per_corner, &limit);
+      }
+    }
+    if (keep_per_corner_ <= 0)
+      std::stable_sort(per_corner->begin(), per_corner->end(), MoreSimilar);
+  }
+
+  Candidate MakeCandidate(size_t i, size_t j, int mismatches, int shift) const {
+    Candidate c;
+    c.ax = corners_a_[i].x;
+    c.ay = corners_a_[i].y;
+    c.bx = corners_b_[j].x;
+    c.by = corners_b_[j].y;
+    c.rotation = static_cast<float>(
+        WrapAngle(corners_a_[i].orientation - corners_b_[j].orientation - shift * sector_));
+    c.similarity = 1.0f - static_cast<float>(mismatches) / bins_;
+    c.b_index = static_cast<int>(j);
+    return c;
+  }
+
+  // Sorted insertion, best first; equals keep their order of arrival. Once the list is full,
+  // `limit` tightens to its worst.
+  void KeepIfAmongBest(const Candidate& c, std::vector<Candidate>* per_corner, int* limit) const {
+    size_t pos = per_corner->size();
+    while (pos > 0 && (*per_corner)[pos - 1].similarity < c.similarity) --pos;
+    if (static_cast<int>(pos) >= keep_per_corner_) return;
+    per_corner->insert(per_corner->begin() + static_cast<std::ptrdiff_t>(pos), c);
+    if (static_cast<int>(per_corner->size()) > keep_per_corner_) per_corner->pop_back();
+    if (static_cast<int>(per_corner->size()) == keep_per_corner_) {
+      *limit = std::min(*limit, RoundToInt((1.0 - per_corner->back().similarity) * bins_));
+    }
+  }
+
+  const std::vector<Corner>& corners_a_;
+  const std::vector<Corner>& corners_b_;
+  const int shifts_;
+  const size_t num_shifts_;
+  const int bins_;
+  const int words_;
+  const int stride_;
+  const int max_mismatch_;
+  const int keep_per_corner_;
+  const double sector_;
+  std::vector<uint64_t> flat_a_, flat_b_;
+};
+
+// The safety cap on the candidate list: the best `max_candidates` are kept, in their order.
+void CapCandidates(int max_candidates, std::vector<Candidate>* candidates) {
+  if (max_candidates <= 0 || static_cast<int>(candidates->size()) <= max_candidates) return;
+  std::vector<Candidate> sorted = *candidates;
+  std::stable_sort(sorted.begin(), sorted.end(), MoreSimilar);
+  const float cut = sorted[max_candidates - 1].similarity;
+  std::vector<Candidate> kept;
+  for (const Candidate& c : *candidates) {
+    if (c.similarity >= cut && static_cast<int>(kept.size()) < max_candidates) kept.push_back(c);
+  }
+  candidates->swap(kept);
+}
+
+bool MoreInliers(const Hypothesis& x, const Hypothesis& y) { return x.inliers > y.inliers; }
+
+// Stage 4: RANSAC over the candidate pairs with 2-point rigid hypotheses, keeping the best
+// distinct ones, best first.
+class HypothesisSearch {
+ public:
+  HypothesisSearch(const RansacOptions& options, const ClassifiedGrid& b, InlierCounter* counter)
+      : ro_(options),
+        orientation_tol_(options.orientation_tolerance_deg * kDeg),
+        min_pair_sq_(options.min_pair_distance * options.min_pair_distance),
+        keep_(std::max(1, options.hypotheses)),
+        centre_bx_(0.5 * (b.min_x + b.max_x)),
+        centre_by_(0.5 * (b.min_y + b.max_y)),
+        counter_(counter) {}
+
+  std::vector<Hypothesis> Run(const std::vector<Candidate>& candidates, int num_b) {
+    const size_t m = candidates.size();
+    if (m * (m - 1) / 2 <= static_cast<size_t>(ro_.iterations)) {
+      for (size_t i = 0; i < m; ++i) {
+        for (size_t j = i + 1; j < m; ++j) Consider(candidates[i], candidates[j]);
+      }
+    } else {
+      DrawPairs(candidates, num_b);
+    }
+    return best_;
+  }
+
+ private:
+  // Adaptive stop: enough draws that an all-inlier pair was drawn with the requested
+  // confidence, given the best inlier ratio so far (counted per corner of B).
+  void DrawPairs(const std::vector<Candidate>& candidates, int num_b_corners) {
+    const size_t m = candidates.size();
+    std::mt19937_64 rng(ro_.seed);
+    std::uniform_int_distribution<size_t> pick(0, m - 1);
+    const double log_miss = std::log(1.0 - std::min(0.999999, std::max(0.0, ro_.confidence)));
+    const double num_b = static_cast<double>(num_b_corners);
+    int needed = ro_.iterations;
+    int best_seen = 0;
+    for (int it = 0; it < std::min(ro_.iterations, needed); ++it) {
+      const size_t i = pick(rng), j = pick(rng);
+      if (i != j) Consider(candidates[i], candidates[j]);
+      if (ro_.confidence > 0.0 && !best_.empty() && best_.front().inliers > best_seen) {
+        best_seen = best_.front().inliers;
+        // A draw is two candidates; the chance both are inliers is about (inliers / m)^2.
+        const double w = std::min(1.0, best_seen / static_cast<double>(m)) *
+                         std::min(1.0, num_b / static_cast<double>(m));
+        const double p_good = std::max(1e-12, w * w);
+        needed = p_good >= 1.0 ? 1 : static_cast<int>(std::ceil(log_miss / std::log1p(-p_good)));
+        needed = std::max(needed, ro_.min_iterations);
+      }
+    }
+  }
+
+  void Consider(const Candidate& p, const Candidate& q) {
+    Pose pose;
+    if (!PoseOfPair(p, q, &pose)) return;
+    const int n = counter_->Count(pose, nullptr);
+    if (n < ro_.min_inliers) return;
+    if (static_cast<int>(best_.size()) == keep_ && n <= best_.back().inliers) return;
+    Keep(pose, n);
+  }
+
+  // The rigid transform that takes the pair's B points onto its A points; false when the
+  // pair is too short, the two lengths disagree or the corners' rotations disagree with it.
+  bool PoseOfPair(const Candidate& p, const Candidate& q, Pose* pose) const {
+    if (p.b_index == q.b_index) return false;
+    const double dax = q.ax - p.ax, day = q.ay - p.ay, dbx = q.bx - p.bx, dby = q.by - p.by;
+    const double la = dax * dax + day * day, lb = dbx * dbx + dby * dby;
+    if (la < min_pair_sq_ || lb < min_pair_sq_) return false;
+    if (std::fabs(std::sqrt(la) - std::sqrt(lb)) > ro_.pair_length_tolerance) return false;
+    const double theta = WrapAngle(std::atan2(day, dax) - std::atan2(dby, dbx));
+    if (orientation_tol_ > 0.0 && (std::fabs(WrapAngle(theta - p.rotation)) > orientation_tol_ ||
+                                   std::fabs(WrapAngle(theta - q.rotation)) > orientation_tol_)) {
+      return false;
+    }
+    *pose = Pose::AboutPivot(theta, 0.5 * (p.bx + q.bx), 0.5 * (p.by + q.by), 0.5 * (p.ax + q.ax),
+                             0.5 * (p.ay + q.ay));
+    return true;
+  }
+
+  // A pose close to a kept one (compared where both put B's centre) replaces it when it has
+  // more inliers; a distinct one joins the list.
+  void Keep(const Pose& pose, int n) {
+    const double bx = centre_bx_, by = centre_by_;
+    for (Hypothesis& h : best_) {
+      const double ex = h.pose.X(bx, by) - pose.X(bx, by), ey = h.pose.Y(bx, by) - pose.Y(bx, by);
+      if (std::fabs(WrapAngle(h.pose.theta - pose.theta)) < 3.0 * kDeg &&
+          ex * ex + ey * ey < 36.0) {
+        if (n > h.inliers) {
+          h.pose = pose;
+          h.inliers = n;
+          std::stable_sort(best_.begin(), best_.end(), MoreInliers);
+        }
+        return;
+      }
+    }
+    best_.push_back({pose, n});
+    std::stable_sort(best_.begin(), best_.end(), MoreInliers);
+    if (static_cast<int>(best_.size()) > keep_) best_.pop_back();
+  }
+
+  const RansacOptions& ro_;
+  const double orientation_tol_;
+  const double min_pair_sq_;
+  const int keep_;
+  const double centre_bx_, centre_by_;
+  InlierCounter* counter_;
+  std::vector<Hypothesis> best_;
+};
+
+// The least-squares fit on the inliers of `pose`; `inliers` and `count` are those of the fit.
+Pose RefitOnInliers(const Pose& pose, InlierCounter* counter,
+                    std::vector<const Candidate*>* inliers, int* count) {
+  inliers->clear();
+  counter->Count(pose, inliers);
+  Pose fitted = pose;
+  Pose least_squares;
+  if (FitRigid(*inliers, &least_squares)) fitted = least_squares;
+  inliers->clear();
+  *count = counter->Count(fitted, inliers);
+  return fitted;
+}
+
+// The most similar rotation of `pose` within +-theta_search_deg, about the inliers' centroid.
+Pose ThetaSearch(const ClassifiedGrid& a, const SampledCells& samples, const Pose& pose,
+                 const std::vector<const Candidate*>& inliers, const PaperMatcherOptions& options) {
+  double pivot_bx = 0, pivot_by = 0;
+  for (const Candidate* c : inliers) {
+    pivot_bx += c->bx;
+    pivot_by += c->by;
+  }
+  pivot_bx /= std::max<size_t>(1, inliers.size());
+  pivot_by /= std::max<size_t>(1, inliers.size());
+  const double pivot_ax = pose.X(pivot_bx, pivot_by), pivot_ay = pose.Y(pivot_bx, pivot_by);
+  const int steps = RoundToInt(options.theta_search_deg / std::max(1e-3, options.theta_step_deg));
+  double best_sim = -1.0;
+  Pose best_pose = pose;
+  for (int k = -steps; k <= steps; ++k) {
+    const Pose trial = Pose::AboutPivot(pose.theta + k * options.theta_step_deg * kDeg, pivot_bx,
+                                        pivot_by, pivot_ax, pivot_ay);
+    int overlap = 0;
+    const double sim = OverlapSimilarity(a, samples, trial, &overlap);
+    if (sim > best_sim) {
+      best_sim = sim;
+      best_pose = trial;
+    }
+  }
+  return best_pose;
+}
+
+// Stage 5: per hypothesis, best first: least squares on its inliers, theta search, optional
+// sub-cell refinement, then the decision. `so_far` carries the earlier stages' figures.
+MergeResult VerifyHypotheses(const ClassifiedGrid& a, const ClassifiedGrid& b,
+                             const PaperMatcherOptions& options,
+                             const std::vector<Hypothesis>& hypotheses, const MergeResult& so_far,
+                             InlierCounter* counter) {
+  const PairJudge judge(a, b, options);
+  // The theta search ranks 29 angles: a sparser sample is enough for that.
+  const SampledCells coarse_samples = SampleKnownCells(b, 2 * options.similarity_stride);
+  bool have_best = false;
+  MergeResult best_result = so_far;
+  double best_score = -1.0;
+  std::vector<const Candidate*> inliers;
+  for (const Hypothesis& h : hypotheses) {
+    int n_inliers = 0;
+    Pose pose = RefitOnInliers(h.pose, counter, &inliers, &n_inliers);
+    pose = ThetaSearch(a, coarse_samples, pose, inliers, options);
+    if (options.subcell_refinement) pose = judge.Refine(pose);
+    MergeResult r = so_far;
+    r.inliers = n_inliers;
+    judge.Judge(pose, &r);
+    if (n_inliers < options.ransac.min_inliers) {
+      PairJudge::Reject(RejectReason::kTooFewInliers,
+                        Format("%g inliers after refitting", n_inliers), &r);
+    }
+    // Accepted beats rejected; then the more similar.
+    const double score = (r.accepted ? 10.0 : 0.0) + r.similarity + 0.5 * r.wall_agreement;
+    if (!have_best || score > best_score) {
+      have_best = true;
+      best_score = score;
+      best_result = r;
+    }
+    // Hypotheses come best first: the first one that passes every check is taken.
+    if (r.accepted && options.stop_at_first_accepted) break;
+  }
+  return best_result;
+}
+
 }  // namespace
 
 MergeResult PaperMatcher::JudgeGuesses(const OccupancyGrid& grid_a, const OccupancyGrid& grid_b,
@@ -490,27 +887,12 @@ PaperMatcher::PaperMatcher(const PaperMatcherOptions& options, std::string name)
       descriptor_(options.descriptor) {}
 
 MergeResult PaperMatcher::Match(const OccupancyGrid& grid_a, const OccupancyGrid& grid_b) const {
-  const auto start = std::chrono::steady_clock::now();
-  const double cpu_start = ThreadCpuMs();
+  MatchClock clock;
   MergeResult result;
-  auto reject = [&](RejectReason reason, std::string detail) {
-    result.accepted = false;
-    result.reason = reason;
-    result.detail = std::move(detail);
-    result.time_ms = ElapsedMs(start);
-    result.cpu_ms = ThreadCpuMs() - cpu_start;
-    return result;
-  };
-  double stage_start = cpu_start;
-  auto stage = [&](int index) {
-    const double now = ThreadCpuMs();
-    result.stage_ms[index] = now - stage_start;
-    stage_start = now;
-  };
   const ClassifiedGrid a = ClassifyGrid(grid_a);
   const ClassifiedGrid b = ClassifyGrid(grid_b);
   if (!a.HasKnownCells() || !b.HasKnownCells()) {
-    return reject(RejectReason::kEmptyMap, "a map has no known cell");
+    return clock.Reject(RejectReason::kEmptyMap, "a map has no known cell", &result);
   }
 
   // 1. Corners.
@@ -519,281 +901,49 @@ MergeResult PaperMatcher::Match(const OccupancyGrid& grid_a, const OccupancyGrid
   result.corners_a = static_cast<int>(corners_a.size());
   result.corners_b = static_cast<int>(corners_b.size());
   if (corners_a.size() < 2 || corners_b.size() < 2) {
-    return reject(RejectReason::kTooFewCorners,
-                  Format("too few corners (%g in A, %g in B)", corners_a.size(), corners_b.size()));
+    return clock.Reject(
+        RejectReason::kTooFewCorners,
+        Format("too few corners (%g in A, %g in B)", corners_a.size(), corners_b.size()), &result);
   }
 
-  stage(0);
-  // 2. Descriptors; B's also at +-k sectors to absorb orientation quantisation.
-  const std::vector<Descriptor> desc_a = descriptor_.DescribeAll(a, corners_a);
-  const int shifts = std::max(0, std::min(16, options_.sector_search));
-  const double sector = 2.0 * M_PI / kDescriptorSectors;
-  const std::vector<Descriptor> base_b = descriptor_.DescribeAll(b, corners_b);
-  std::vector<std::vector<Descriptor>> desc_b(2 * shifts + 1);
-  for (int k = -shifts; k <= shifts; ++k) {
-    std::vector<Descriptor>& turned = desc_b[k + shifts];
-    turned.reserve(base_b.size());
-    for (const Descriptor& d : base_b) turned.push_back(descriptor_.RotateSectors(d, k));
-  }
+  clock.EndStage(0, &result);
+  // 2. Descriptors.
+  const CornerDescriptors descriptors =
+      DescribeCorners(descriptor_, a, corners_a, b, corners_b, options_.sector_search);
 
-  stage(1);
-  // 3. Candidates: pairs above the similarity threshold (Eq. 2), best first per B corner.
-  const int bins = descriptor_.bins();
-  const int max_mismatch =
-      static_cast<int>(std::ceil((1.0 - options_.candidate_similarity) * bins)) - 1;
-  // Flat copies of the bit planes: occupied words then free words, per descriptor.
-  const int words = descriptor_.words();
-  const int stride = 2 * words;
-  std::vector<uint64_t> flat_a(desc_a.size() * stride);
-  for (size_t i = 0; i < desc_a.size(); ++i) {
-    for (int w = 0; w < words; ++w) {
-      flat_a[i * stride + w] = desc_a[i].occupied[w];
-      flat_a[i * stride + words + w] = desc_a[i].free[w];
-    }
-  }
-  std::vector<uint64_t> flat_b(desc_b.size() * corners_b.size() * stride);
-  for (size_t k = 0; k < desc_b.size(); ++k) {
-    for (size_t j = 0; j < corners_b.size(); ++j) {
-      uint64_t* dst = flat_b.data() + (k * corners_b.size() + j) * stride;
-      for (int w = 0; w < words; ++w) {
-        dst[w] = desc_b[k][j].occupied[w];
-        dst[words + w] = desc_b[k][j].free[w];
-      }
-    }
-  }
-  auto mismatches = [words](const uint64_t* x, const uint64_t* y) {
-    int m = 0;
-    if (words == 4) {  // the default 8 rings: unrolled
-      m = __builtin_popcountll((x[0] ^ y[0]) | (x[4] ^ y[4])) +
-          __builtin_popcountll((x[1] ^ y[1]) | (x[5] ^ y[5])) +
-          __builtin_popcountll((x[2] ^ y[2]) | (x[6] ^ y[6])) +
-          __builtin_popcountll((x[3] ^ y[3]) | (x[7] ^ y[7]));
-    } else {
-      for (int w = 0; w < words; ++w) {
-        m += __builtin_popcountll((x[w] ^ y[w]) | (x[words + w] ^ y[words + w]));
-      }
-    }
-    return m;
-  };
-  std::vector<Candidate> candidates;
-  std::vector<Candidate> per_corner;
-  const int keep_per_corner = options_.max_candidates_per_corner;
-  const size_t num_shifts = desc_b.size();
-  for (size_t j = 0; j < corners_b.size(); ++j) {
-    per_corner.clear();
-    const uint64_t* pb[2 * 16 + 1];
-    for (size_t k = 0; k < num_shifts; ++k) {
-      pb[k] = flat_b.data() + (k * corners_b.size() + j) * stride;
-    }
-    // With a per-corner limit, a pair must beat the worst one kept so far.
-    int limit = max_mismatch;
-    for (size_t i = 0; i < corners_a.size(); ++i) {
-      const uint64_t* da = flat_a.data() + i * stride;
-      int best = bins + 1, best_k = 0;
-      for (size_t k = 0; k < num_shifts; ++k) {
-        const int m = mismatches(da, pb[k]);
-        if (m < best) {
-          best = m;
-          best_k = static_cast<int>(k) - shifts;
-        }
-      }
-      if (best > limit) continue;
-      Candidate c;
-      c.ax = corners_a[i].x;
-      c.ay = corners_a[i].y;
-      c.bx = corners_b[j].x;
-      c.by = corners_b[j].y;
-      c.rotation = static_cast<float>(
-          WrapAngle(corners_a[i].orientation - corners_b[j].orientation - best_k * sector));
-      c.similarity = 1.0f - static_cast<float>(best) / bins;
-      c.b_index = static_cast<int>(j);
-      if (keep_per_corner <= 0) {
-        per_corner.push_back(c);
-        continue;
-      }
-      // Sorted insertion, best first; equals keep their order of arrival.
-      size_t pos = per_corner.size();
-      while (pos > 0 && per_corner[pos - 1].similarity < c.similarity) --pos;
-      if (static_cast<int>(pos) >= keep_per_corner) continue;
-      per_corner.insert(per_corner.begin() + static_cast<std::ptrdiff_t>(pos), c);
-      if (static_cast<int>(per_corner.size()) > keep_per_corner) per_corner.pop_back();
-      if (static_cast<int>(per_corner.size()) == keep_per_corner) {
-        limit = std::min(limit, RoundToInt((1.0 - per_corner.back().similarity) * bins));
-      }
-    }
-    if (keep_per_corner <= 0) {
-      std::stable_sort(
-          per_corner.begin(), per_corner.end(),
-          [](const Candidate& x, const Candidate& y) { return x.similarity > y.similarity; });
-    }
-    candidates.insert(candidates.end(), per_corner.begin(), per_corner.end());
-  }
-  if (options_.max_candidates > 0 &&
-      static_cast<int>(candidates.size()) > options_.max_candidates) {
-    std::vector<Candidate> sorted = candidates;
-    std::stable_sort(sorted.begin(), sorted.end(), [](const Candidate& x, const Candidate& y) {
-      return x.similarity > y.similarity;
-    });
-    const float cut = sorted[options_.max_candidates - 1].similarity;
-    std::vector<Candidate> kept;
-    for (const Candidate& c : candidates) {
-      if (c.similarity >= cut && static_cast<int>(kept.size()) < options_.max_candidates) {
-        kept.push_back(c);
-      }
-    }
-    candidates.swap(kept);
-  }
+  clock.EndStage(1, &result);
+  // 3. Candidates.
+  std::vector<Candidate> candidates =
+      CandidateFinder(descriptor_, descriptors, corners_a, corners_b, options_).FindAll();
+  CapCandidates(options_.max_candidates, &candidates);
   result.candidates = static_cast<int>(candidates.size());
   if (candidates.size() < 2) {
-    return reject(RejectReason::kNoCandidates,
-                  Format("%g descriptor pairs above similarity %g", candidates.size(),
-                         options_.candidate_similarity));
+    return clock.Reject(RejectReason::kNoCandidates,
+                        Format("%g descriptor pairs above similarity %g", candidates.size(),
+                               options_.candidate_similarity),
+                        &result);
   }
 
-  stage(2);
-  // 4. RANSAC over all candidate pairs with 2-point rigid hypotheses.
+  clock.EndStage(2, &result);
+  // 4. RANSAC.
   const RansacOptions& ro = options_.ransac;
-  const double orientation_tol = ro.orientation_tolerance_deg * kDeg;
-  const double min_pair_sq = ro.min_pair_distance * ro.min_pair_distance;
-  InlierCounter counter(candidates, static_cast<int>(corners_b.size()), ro.inlier_distance,
-                        orientation_tol);
-  std::vector<Hypothesis> best;
-  const int keep = std::max(1, ro.hypotheses);
-  auto consider = [&](const Candidate& p, const Candidate& q) {
-    if (p.b_index == q.b_index) return;
-    const double dax = q.ax - p.ax, day = q.ay - p.ay, dbx = q.bx - p.bx, dby = q.by - p.by;
-    const double la = dax * dax + day * day, lb = dbx * dbx + dby * dby;
-    if (la < min_pair_sq || lb < min_pair_sq) return;
-    if (std::fabs(std::sqrt(la) - std::sqrt(lb)) > ro.pair_length_tolerance) return;
-    const double theta = WrapAngle(std::atan2(day, dax) - std::atan2(dby, dbx));
-    if (orientation_tol > 0.0 && (std::fabs(WrapAngle(theta - p.rotation)) > orientation_tol ||
-                                  std::fabs(WrapAngle(theta - q.rotation)) > orientation_tol)) {
-      return;
-    }
-    const Pose pose = Pose::AboutPivot(theta, 0.5 * (p.bx + q.bx), 0.5 * (p.by + q.by),
-                                       0.5 * (p.ax + q.ax), 0.5 * (p.ay + q.ay));
-    const int n = counter.Count(pose, nullptr);
-    if (n < ro.min_inliers) return;
-    if (static_cast<int>(best.size()) == keep && n <= best.back().inliers) return;
-    // Distinct from the kept ones? Compare where both put B's centre.
-    const double bx = 0.5 * (b.min_x + b.max_x), by = 0.5 * (b.min_y + b.max_y);
-    for (Hypothesis& h : best) {
-      const double ex = h.pose.X(bx, by) - pose.X(bx, by), ey = h.pose.Y(bx, by) - pose.Y(bx, by);
-      if (std::fabs(WrapAngle(h.pose.theta - theta)) < 3.0 * kDeg && ex * ex + ey * ey < 36.0) {
-        if (n > h.inliers) {
-          h.pose = pose;
-          h.inliers = n;
-          std::stable_sort(best.begin(), best.end(), [](const Hypothesis& x, const Hypothesis& y) {
-            return x.inliers > y.inliers;
-          });
-        }
-        return;
-      }
-    }
-    best.push_back({pose, n});
-    std::stable_sort(best.begin(), best.end(), [](const Hypothesis& x, const Hypothesis& y) {
-      return x.inliers > y.inliers;
-    });
-    if (static_cast<int>(best.size()) > keep) best.pop_back();
-  };
-  const size_t m = candidates.size();
-  if (m * (m - 1) / 2 <= static_cast<size_t>(ro.iterations)) {
-    for (size_t i = 0; i < m; ++i) {
-      for (size_t j = i + 1; j < m; ++j) consider(candidates[i], candidates[j]);
-    }
-  } else {
-    std::mt19937_64 rng(ro.seed);
-    std::uniform_int_distribution<size_t> pick(0, m - 1);
-    // Adaptive stop: enough draws that an all-inlier pair was drawn with the requested
-    // confidence, given the best inlier ratio so far (counted per corner of B).
-    const double log_miss = std::log(1.0 - std::min(0.999999, std::max(0.0, ro.confidence)));
-    const double num_b = static_cast<double>(corners_b.size());
-    int needed = ro.iterations;
-    int best_seen = 0;
-    for (int it = 0; it < std::min(ro.iterations, needed); ++it) {
-      const size_t i = pick(rng), j = pick(rng);
-      if (i != j) consider(candidates[i], candidates[j]);
-      if (ro.confidence > 0.0 && !best.empty() && best.front().inliers > best_seen) {
-        best_seen = best.front().inliers;
-        // A draw is two candidates; the chance both are inliers is about (inliers / m)^2.
-        const double w = std::min(1.0, best_seen / static_cast<double>(m)) *
-                         std::min(1.0, num_b / static_cast<double>(m));
-        const double p_good = std::max(1e-12, w * w);
-        needed = p_good >= 1.0 ? 1 : static_cast<int>(std::ceil(log_miss / std::log1p(-p_good)));
-        needed = std::max(needed, ro.min_iterations);
-      }
-    }
-  }
-  if (best.empty()) {
-    return reject(RejectReason::kTooFewInliers,
-                  Format("no hypothesis with more than %g inliers", ro.min_inliers - 1));
+  const int num_b = static_cast<int>(corners_b.size());
+  InlierCounter counter(candidates, num_b, ro.inlier_distance, ro.orientation_tolerance_deg * kDeg);
+  const std::vector<Hypothesis> hypotheses =
+      HypothesisSearch(ro, b, &counter).Run(candidates, num_b);
+  if (hypotheses.empty()) {
+    return clock.Reject(RejectReason::kTooFewInliers,
+                        Format("no hypothesis with more than %g inliers", ro.min_inliers - 1),
+                        &result);
   }
 
-  stage(3);
-  // 5. Per hypothesis: least squares on its inliers, theta search, optional sub-cell
-  // refinement, then the decision.
-  const PairJudge judge(a, b, options_);
-  // The theta search ranks 29 angles: a sparser sample is enough for that.
-  const SampledCells coarse_samples = SampleKnownCells(b, 2 * options_.similarity_stride);
-  bool have_best = false;
-  MergeResult best_result = result;
-  double best_score = -1.0;
-  std::vector<const Candidate*> inliers;
-  for (const Hypothesis& h : best) {
-    Pose pose = h.pose;
-    inliers.clear();
-    counter.Count(pose, &inliers);
-    Pose fitted;
-    if (FitRigid(inliers, &fitted)) pose = fitted;
-    inliers.clear();
-    const int n_inliers = counter.Count(pose, &inliers);
-    double pivot_bx = 0, pivot_by = 0;
-    for (const Candidate* c : inliers) {
-      pivot_bx += c->bx;
-      pivot_by += c->by;
-    }
-    pivot_bx /= std::max<size_t>(1, inliers.size());
-    pivot_by /= std::max<size_t>(1, inliers.size());
-    const double pivot_ax = pose.X(pivot_bx, pivot_by), pivot_ay = pose.Y(pivot_bx, pivot_by);
-    // Theta search: rotate about the inliers' centroid, keep the most similar.
-    const int steps =
-        RoundToInt(options_.theta_search_deg / std::max(1e-3, options_.theta_step_deg));
-    double best_sim = -1.0;
-    Pose best_pose = pose;
-    for (int k = -steps; k <= steps; ++k) {
-      const Pose trial = Pose::AboutPivot(pose.theta + k * options_.theta_step_deg * kDeg, pivot_bx,
-                                          pivot_by, pivot_ax, pivot_ay);
-      int overlap = 0;
-      const double sim = OverlapSimilarity(a, coarse_samples, trial, &overlap);
-      if (sim > best_sim) {
-        best_sim = sim;
-        best_pose = trial;
-      }
-    }
-    pose = best_pose;
-    if (options_.subcell_refinement) pose = judge.Refine(pose);
-    MergeResult r = result;
-    r.inliers = n_inliers;
-    judge.Judge(pose, &r);
-    if (n_inliers < ro.min_inliers) {
-      PairJudge::Reject(RejectReason::kTooFewInliers,
-                        Format("%g inliers after refitting", n_inliers), &r);
-    }
-    // Accepted beats rejected; then the more similar.
-    const double score = (r.accepted ? 10.0 : 0.0) + r.similarity + 0.5 * r.wall_agreement;
-    if (!have_best || score > best_score) {
-      have_best = true;
-      best_score = score;
-      best_result = r;
-    }
-    // Hypotheses come best first: the first one that passes every check is taken.
-    if (r.accepted && options_.stop_at_first_accepted) break;
-  }
-  stage(4);
-  for (int k = 0; k < 5; ++k) best_result.stage_ms[k] = result.stage_ms[k];
-  best_result.time_ms = ElapsedMs(start);
-  best_result.cpu_ms = ThreadCpuMs() - cpu_start;
-  return best_result;
+  clock.EndStage(3, &result);
+  // 5. Verification.
+  MergeResult best = VerifyHypotheses(a, b, options_, hypotheses, result, &counter);
+  clock.EndStage(4, &result);
+  for (int k = 0; k < 5; ++k) best.stage_ms[k] = result.stage_ms[k];
+  clock.Stamp(&best);
+  return best;
 }
 
 MergeResult PaperMatcher::Verify(const OccupancyGrid& grid_a, const OccupancyGrid& grid_b,
