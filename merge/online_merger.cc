@@ -62,101 +62,131 @@ OnlineMergeOutput OnlineMerger::Step(int64_t utime) {
   for (auto& kv : changed_) kv.second = false;
   OnlineMergeOutput out;
   out.utime = utime;
-  std::vector<NamedGrid> named;
-  for (const auto& kv : maps_) {
-    if (KnownArea(kv.second) < options_.min_known_area_m2) {
-      out.too_young.push_back(kv.first);
-      continue;
-    }
-    named.push_back({kv.first, kv.second});
-  }
+  const std::vector<NamedGrid> named = MapsOldEnough(&out.too_young);
   const PairDecision decision = [this, utime, &out](
                                     const std::string& a, const std::string& b,
                                     const OccupancyGrid& grid_a, const OccupancyGrid& grid_b,
                                     const FrameEstimate& estimate, Rigid2* transform) {
-    const auto key = std::make_pair(a, b);
-    PairState& pair = pairs_.try_emplace(key, options_.hysteresis).first->second;
-    TransformHysteresis& h = pair.hysteresis;
-    if (h.Update(estimate.result.accepted, estimate.frame_b_to_a, estimate.result.similarity)) {
-      pair.accepted_utime = utime;
-    }
-    if (!h.has_transform()) return false;
-    int& failed_checks = pair.failed_checks;
-    if (estimate.result.accepted && h.Confirms(estimate.frame_b_to_a)) {
-      failed_checks = 0;
-    } else {
-      const FrameEstimate check = VerifyFrameTransform(verifier_, grid_a, grid_b, h.transform());
-      if (check.result.accepted) {
-        failed_checks = 0;
-      } else if (++failed_checks >= options_.revoke_after_failures) {
-        failed_checks = 0;
-        const std::string why = std::string(RejectReasonName(check.result.reason)) +
-                                (check.result.detail.empty() ? "" : ", " + check.result.detail);
-        if (estimate.result.accepted) {
-          // The newest estimate passes every test the held one now fails: take it at once
-          // rather than splitting the pair for two rounds.
-          h.Replace(estimate.frame_b_to_a, estimate.result.similarity);
-          pair.accepted_utime = utime;
-          out.revoked.push_back(a + " + " + b + ": " + why + "; replaced by the newest estimate");
-        } else {
-          h.Revoke();
-          out.revoked.push_back(a + " + " + b + ": " + why);
-          return false;
-        }
-      }
-    }
-    *transform = h.transform();
-    return true;
+    return DecidePair(utime, a, b, grid_a, grid_b, estimate, transform, &out.revoked);
   };
   MultiMapMergerOptions merger;
   merger.fusion = options_.fusion;
   merger.largest_overlap_first = options_.largest_overlap_first;
   MultiMergeResult result = MultiMapMerger(*matcher_, merger).Merge(named, decision);
-
   out.attempts = std::move(result.attempts);
+  PlaceRobots(result.groups, utime, &out);
+  return out;
+}
+
+std::vector<NamedGrid> OnlineMerger::MapsOldEnough(std::vector<std::string>* too_young) const {
+  std::vector<NamedGrid> named;
+  for (const auto& kv : maps_) {
+    if (KnownArea(kv.second) < options_.min_known_area_m2) {
+      too_young->push_back(kv.first);
+      continue;
+    }
+    named.push_back({kv.first, kv.second});
+  }
+  return named;
+}
+
+bool OnlineMerger::DecidePair(int64_t utime, const std::string& a, const std::string& b,
+                              const OccupancyGrid& grid_a, const OccupancyGrid& grid_b,
+                              const FrameEstimate& estimate, Rigid2* transform,
+                              std::vector<std::string>* revoked) {
+  const auto key = std::make_pair(a, b);
+  PairState& pair = pairs_.try_emplace(key, options_.hysteresis).first->second;
+  TransformHysteresis& h = pair.hysteresis;
+  if (h.Update(estimate.result.accepted, estimate.frame_b_to_a, estimate.result.similarity)) {
+    pair.accepted_utime = utime;
+  }
+  if (!h.has_transform()) return false;
+  if (estimate.result.accepted && h.Confirms(estimate.frame_b_to_a)) {
+    pair.failed_checks = 0;
+  } else if (!RecheckHeldTransform(utime, a + " + " + b, grid_a, grid_b, estimate, &pair,
+                                   revoked)) {
+    return false;
+  }
+  *transform = h.transform();
+  return true;
+}
+
+bool OnlineMerger::RecheckHeldTransform(int64_t utime, const std::string& pair_name,
+                                        const OccupancyGrid& grid_a, const OccupancyGrid& grid_b,
+                                        const FrameEstimate& estimate, PairState* pair,
+                                        std::vector<std::string>* revoked) {
+  TransformHysteresis& h = pair->hysteresis;
+  const FrameEstimate check = VerifyFrameTransform(verifier_, grid_a, grid_b, h.transform());
+  if (check.result.accepted) {
+    pair->failed_checks = 0;
+    return true;
+  }
+  if (++pair->failed_checks < options_.revoke_after_failures) return true;
+  pair->failed_checks = 0;
+  const std::string why = std::string(RejectReasonName(check.result.reason)) +
+                          (check.result.detail.empty() ? "" : ", " + check.result.detail);
+  if (estimate.result.accepted) {
+    // The newest estimate passes every test the held one now fails: take it at once rather
+    // than splitting the pair for two rounds.
+    h.Replace(estimate.frame_b_to_a, estimate.result.similarity);
+    pair->accepted_utime = utime;
+    revoked->push_back(pair_name + ": " + why + "; replaced by the newest estimate");
+    return true;
+  }
+  h.Revoke();
+  revoked->push_back(pair_name + ": " + why);
+  return false;
+}
+
+void OnlineMerger::PlaceRobots(const std::vector<MapGroup>& groups, int64_t utime,
+                               OnlineMergeOutput* out) {
   // The global map: the largest group, the first by name order among equals.
   const MapGroup* global = nullptr;
-  for (const MapGroup& g : result.groups) {
+  for (const MapGroup& g : groups) {
     if (!global || g.members.size() > global->members.size()) global = &g;
   }
   // Figures of the attempt that brought each robot in.
   std::map<std::string, const PairAttempt*> joined_by;
-  for (const PairAttempt& attempt : out.attempts) {
+  for (const PairAttempt& attempt : out->attempts) {
     if (!attempt.merged) continue;
     for (const std::string& member : attempt.members_b) joined_by[member] = &attempt;
   }
   for (const std::string& robot : robots_) {
     RobotPlacement p;
     p.robot = robot;
-    for (const MapGroup& g : result.groups) {
+    for (const MapGroup& g : groups) {
       if (g.member_to_group.count(robot)) p.group = g.name;
     }
     if (global && global->member_to_group.count(robot)) {
       p.valid = true;
       p.to_global = global->member_to_group.at(robot);
       auto it = joined_by.find(robot);
-      if (it != joined_by.end()) {
-        p.similarity = it->second->estimate.result.similarity;
-        p.inliers = it->second->estimate.result.inliers;
-        auto t = pairs_.find({it->second->map_a, it->second->map_b});
-        if (t != pairs_.end() && t->second.accepted_utime >= 0) {
-          robot_accepted_utime_[robot] = t->second.accepted_utime;
-        }
-      } else {
-        p.similarity = 1.0;  // the global frame's own robot
-        if (!robot_accepted_utime_.count(robot)) robot_accepted_utime_[robot] = utime;
-      }
-      p.accepted_utime = robot_accepted_utime_[robot];
+      PlaceInGlobal(it == joined_by.end() ? nullptr : it->second, utime, &p);
     } else {
       robot_accepted_utime_.erase(robot);  // split off (or never merged): starts over
     }
-    out.placements.push_back(p);
+    out->placements.push_back(p);
   }
   if (global) {
-    out.global_group = global->name;
-    out.merged = global->grid;
+    out->global_group = global->name;
+    out->merged = global->grid;
   }
-  return out;
+}
+
+void OnlineMerger::PlaceInGlobal(const PairAttempt* joined_by, int64_t utime, RobotPlacement* p) {
+  const std::string& robot = p->robot;
+  if (joined_by) {
+    p->similarity = joined_by->estimate.result.similarity;
+    p->inliers = joined_by->estimate.result.inliers;
+    auto t = pairs_.find({joined_by->map_a, joined_by->map_b});
+    if (t != pairs_.end() && t->second.accepted_utime >= 0) {
+      robot_accepted_utime_[robot] = t->second.accepted_utime;
+    }
+  } else {
+    p->similarity = 1.0;  // the global frame's own robot
+    if (!robot_accepted_utime_.count(robot)) robot_accepted_utime_[robot] = utime;
+  }
+  p->accepted_utime = robot_accepted_utime_[robot];
 }
 
 }  // namespace merge

@@ -111,6 +111,27 @@ class OnlineMerger {
   std::map<std::pair<std::string, std::string>, PairState> pairs_;
   std::map<std::string, int64_t> robot_accepted_utime_;
   int64_t last_step_utime_ = -1;
+
+  // The maps that know enough area to take part; the others' robots go to too_young.
+  std::vector<NamedGrid> MapsOldEnough(std::vector<std::string>* too_young) const;
+  // Algorithm 1's decision on one pair: hysteresis on its estimates, and the re-check of a
+  // held transform the newest estimate does not confirm.
+  bool DecidePair(int64_t utime, const std::string& a, const std::string& b,
+                  const OccupancyGrid& grid_a, const OccupancyGrid& grid_b,
+                  const FrameEstimate& estimate, Rigid2* transform,
+                  std::vector<std::string>* revoked);
+  // Verifies the held transform on the current maps. After revoke_after_failures failures in
+  // a row it is replaced by the newest estimate if that one is accepted, else revoked
+  // (returns false).
+  bool RecheckHeldTransform(int64_t utime, const std::string& pair_name,
+                            const OccupancyGrid& grid_a, const OccupancyGrid& grid_b,
+                            const FrameEstimate& estimate, PairState* pair,
+                            std::vector<std::string>* revoked);
+  // One placement per robot in robot order, the global group and its map.
+  void PlaceRobots(const std::vector<MapGroup>& groups, int64_t utime, OnlineMergeOutput* out);
+  // The figures and acceptance time of a robot in the global map; joined_by is the attempt
+  // that brought it in (null for the global frame's own robot).
+  void PlaceInGlobal(const PairAttempt* joined_by, int64_t utime, RobotPlacement* p);
 };
 
 }  // namespace merge
