@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <iostream>
@@ -31,35 +32,83 @@ ProcessGroup::~ProcessGroup() {
   }
 }
 
+namespace {
+
+// The launcher's environment with spec.env added, as "KEY=VALUE" strings in the order
+// setenv would leave them: a key already set keeps its place, new keys go at the end.
+std::vector<std::string> ChildEnvironment(
+    const std::vector<std::pair<std::string, std::string>>& additions) {
+  std::vector<std::string> entries;
+  for (char** e = environ; *e != nullptr; ++e) entries.emplace_back(*e);
+  for (const auto& [key, value] : additions) {
+    const std::string prefix = key + "=";
+    const auto it = std::find_if(entries.begin(), entries.end(), [&](const std::string& entry) {
+      return entry.compare(0, prefix.size(), prefix) == 0;
+    });
+    if (it == entries.end()) {
+      entries.push_back(prefix + value);
+    } else {
+      *it = prefix + value;
+    }
+  }
+  return entries;
+}
+
+// write(2) that ignores failure: what the child can still do once exec has failed.
+void WriteToStderr(const char* text, size_t size) {
+  const ssize_t ignored = write(STDERR_FILENO, text, size);
+  (void)ignored;
+}
+
+// Null-terminated char* views of strings, for execve.
+std::vector<char*> CStrings(std::vector<std::string>& strings) {
+  std::vector<char*> pointers;
+  for (auto& s : strings) pointers.push_back(s.data());
+  pointers.push_back(nullptr);
+  return pointers;
+}
+
+// The child's side of Start: die with the launcher, write both streams into the pipe, become
+// the program. Only async-signal-safe calls: the launcher's other threads may have held the
+// allocator's or the environment's locks at the fork.
+[[noreturn]] void ExecChild(pid_t parent, int output_fd, const std::vector<char*>& argv,
+                            const std::vector<char*>& envp, const std::string& exec_failed) {
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) _exit(127);
+  setpgid(0, 0);
+  dup2(output_fd, STDOUT_FILENO);
+  dup2(output_fd, STDERR_FILENO);
+  execve(argv[0], argv.data(), envp.data());
+  // strerrordesc_np, unlike strerror, reads a fixed table: no locale, no allocation.
+  const char* reason = strerrordesc_np(errno);
+  if (reason == nullptr) reason = "unknown error";
+  WriteToStderr(exec_failed.data(), exec_failed.size());
+  WriteToStderr(reason, strlen(reason));
+  WriteToStderr("\n", 1);
+  _exit(127);
+}
+
+}  // namespace
+
 pid_t ProcessGroup::Start(const ProcessSpec& spec) {
   if (spec.argv.empty()) throw std::runtime_error(spec.name + ": empty command");
   if (Running(spec.name)) throw std::runtime_error(spec.name + ": already running");
   if (access(spec.argv[0].c_str(), X_OK) != 0) {
     throw std::runtime_error(spec.name + ": cannot execute " + spec.argv[0]);
   }
+  // Everything the child needs is built before the fork (see ExecChild).
+  std::vector<std::string> argv_strings = spec.argv;
+  std::vector<std::string> env_strings = ChildEnvironment(spec.env);
+  const std::vector<char*> argv = CStrings(argv_strings);
+  const std::vector<char*> envp = CStrings(env_strings);
+  const std::string exec_failed = "exec " + spec.argv[0] + " failed: ";
   int pipe_fds[2];
   if (pipe2(pipe_fds, O_CLOEXEC) != 0)
     throw std::runtime_error("pipe: " + std::string(strerror(errno)));
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork: " + std::string(strerror(errno)));
-  if (pid == 0) {
-    // Child: die with the launcher, and write both streams into the pipe.
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != parent) _exit(127);
-    setpgid(0, 0);
-    dup2(pipe_fds[1], STDOUT_FILENO);
-    dup2(pipe_fds[1], STDERR_FILENO);
-    for (const auto& [key, value] : spec.env) setenv(key.c_str(), value.c_str(), 1);
-    std::vector<char*> args;
-    for (const auto& a : spec.argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    const std::string message = "exec " + spec.argv[0] + " failed: " + strerror(errno) + "\n";
-    ssize_t ignored = write(STDERR_FILENO, message.data(), message.size());
-    (void)ignored;
-    _exit(127);
-  }
+  if (pid == 0) ExecChild(parent, pipe_fds[1], argv, envp, exec_failed);
   close(pipe_fds[1]);
   fcntl(pipe_fds[0], F_SETFL, O_NONBLOCK);
   Child child;

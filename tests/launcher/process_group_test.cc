@@ -62,5 +62,48 @@ TEST_CASE("process group: a killed process is reported once and can be started a
   fs::remove_all(dir);
 }
 
+TEST_CASE("process group: a child gets the launcher's environment with the spec's added") {
+  const fs::path dir =
+      fs::temp_directory_path() / ("mrslam_process_group_env_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  setenv("MRSLAM_TEST_KEPT", "kept", 1);
+  setenv("MRSLAM_TEST_REPLACED", "old", 1);
+  ProcessGroupOptions options;
+  options.log_dir = dir.string();
+  options.echo = false;
+  ProcessGroup group(options);
+  group.Start(
+      {"env",
+       {"/bin/sh", "-c", "echo \"$MRSLAM_TEST_KEPT $MRSLAM_TEST_REPLACED $MRSLAM_TEST_ADDED\""},
+       {{"MRSLAM_TEST_REPLACED", "new"}, {"MRSLAM_TEST_ADDED", "added"}}});
+  CHECK(AwaitLog(dir / "env.log", "kept new added\n") == "kept new added\n");
+  group.StopAll();
+  // The launcher's own environment is left as it was.
+  CHECK(std::string(getenv("MRSLAM_TEST_REPLACED")) == "old");
+  CHECK(getenv("MRSLAM_TEST_ADDED") == nullptr);
+  unsetenv("MRSLAM_TEST_KEPT");
+  unsetenv("MRSLAM_TEST_REPLACED");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("process group: a program that cannot be executed says why in its log") {
+  const fs::path dir =
+      fs::temp_directory_path() / ("mrslam_process_group_exec_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path script = dir / "no_interpreter";
+  std::ofstream(script) << "#!/nonexistent/interpreter\n";
+  fs::permissions(script, fs::perms::owner_all);
+  ProcessGroupOptions options;
+  options.log_dir = dir.string();
+  options.echo = false;
+  ProcessGroup group(options);
+  group.Start({"broken", {script.string()}, {}});
+  const std::string expected = "exec " + script.string() + " failed: No such file or directory\n";
+  CHECK(AwaitLog(dir / "broken.log", expected) == expected);
+  group.StopAll();
+  CHECK(group.ExitCode("broken") == 127);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mrslam::launcher
