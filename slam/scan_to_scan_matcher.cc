@@ -8,90 +8,103 @@
 namespace mrslam {
 namespace slam {
 
+namespace {
+
+// Sets return i's normal (and its fitted position) when the returns near it along the beams
+// form a line; lines carry the point-to-line residuals that the matcher minimises.
+void FitReturnNormal(const ScanToScanMatcherOptions& o, int i, PreparedScan* scan) {
+  const std::vector<Eigen::Vector2d>& points = scan->points;
+  const int n = static_cast<int>(points.size());
+  const double radius2 = o.normal_radius * o.normal_radius;
+  const double step2 = o.normal_max_step * o.normal_max_step;
+  const Eigen::Vector2d& p = points[i];
+  const double sigma = o.range_noise_constant + o.range_noise_fraction * p.norm();
+  scan->range_stddev[i] = static_cast<float>(sigma);
+  Eigen::Vector2d sum = p;
+  Eigen::Matrix2d outer = p * p.transpose();
+  int count = 1;
+  for (const int direction : {-1, 1}) {
+    for (int k = 1; k <= o.normal_max_beams; ++k) {
+      const int j = i + direction * k;
+      if (j < 0 || j >= n) break;
+      if ((points[j] - points[j - direction]).squaredNorm() > step2) break;
+      if ((points[j] - p).squaredNorm() > radius2) break;
+      sum += points[j];
+      outer += points[j] * points[j].transpose();
+      ++count;
+    }
+  }
+  if (count < o.min_normal_points) return;
+  const Eigen::Vector2d mean = sum / count;
+  const Eigen::Matrix2d spread = outer / count - mean * mean.transpose();
+  // Closed-form eigen decomposition of the symmetric 2 x 2 spread.
+  const double a = spread(0, 0), b = spread(0, 1), c = spread(1, 1);
+  const double half_trace = 0.5 * (a + c);
+  const double root = std::sqrt(0.25 * (a - c) * (a - c) + b * b);
+  const double smallest = half_trace - root;
+  const double largest = half_trace + root;
+  const double thickness = std::sqrt(std::max(0.0, smallest));
+  if (thickness > o.line_thickness_constant + o.line_thickness_noise * sigma ||
+      largest < o.min_line_length * o.min_line_length) {
+    return;
+  }
+  // The eigenvector of the smallest eigenvalue.
+  Eigen::Vector2d normal = std::abs(b) > 1e-15
+                               ? Eigen::Vector2d(b, smallest - a)
+                               : (a < c ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1));
+  normal.normalize();
+  if (normal.dot(p) > 0.0) normal = -normal;  // towards the sensor
+  scan->normals[i] = normal;
+  if (o.fit_returns_to_lines) scan->fitted[i] = p - normal * normal.dot(p - mean);
+  ++scan->line_points;
+}
+
+// Bucket grid (CSR) over the returns with a normal, for the nearest-neighbour search.
+void BuildBuckets(double bucket_size, PreparedScan* scan) {
+  const int n = static_cast<int>(scan->points.size());
+  scan->bucket_size = bucket_size;
+  const double inv = 1.0 / scan->bucket_size;
+  std::vector<Eigen::Vector2i> cell(n);
+  Eigen::Vector2i low = Eigen::Vector2i::Constant(std::numeric_limits<int>::max());
+  Eigen::Vector2i high = Eigen::Vector2i::Constant(std::numeric_limits<int>::min());
+  for (int i = 0; i < n; ++i) {
+    if (scan->normals[i].isZero()) continue;
+    cell[i] = (scan->points[i] * inv).array().floor().cast<int>();
+    low = low.cwiseMin(cell[i]);
+    high = high.cwiseMax(cell[i]);
+  }
+  scan->bucket_min_x = low.x();
+  scan->bucket_min_y = low.y();
+  scan->bucket_width = high.x() - low.x() + 1;
+  scan->bucket_height = high.y() - low.y() + 1;
+  const int buckets = scan->bucket_width * scan->bucket_height;
+  scan->bucket_start.assign(buckets + 1, 0);
+  std::vector<int> bucket_of(n, -1);
+  for (int i = 0; i < n; ++i) {
+    if (scan->normals[i].isZero()) continue;
+    bucket_of[i] = (cell[i].y() - low.y()) * scan->bucket_width + (cell[i].x() - low.x());
+    ++scan->bucket_start[bucket_of[i] + 1];
+  }
+  for (int k = 0; k < buckets; ++k) scan->bucket_start[k + 1] += scan->bucket_start[k];
+  scan->bucket_points.resize(scan->line_points);
+  std::vector<int> fill(scan->bucket_start.begin(), scan->bucket_start.end() - 1);
+  for (int i = 0; i < n; ++i) {
+    if (bucket_of[i] >= 0) scan->bucket_points[fill[bucket_of[i]]++] = i;
+  }
+}
+
+}  // namespace
+
 PreparedScan ScanToScanMatcher::Prepare(const std::vector<Eigen::Vector2d>& points) const {
-  const ScanToScanMatcherOptions& o = options_;
   PreparedScan scan;
   scan.points = points;
   const int n = static_cast<int>(points.size());
   scan.normals.assign(n, Eigen::Vector2d::Zero());
   scan.range_stddev.resize(n);
   scan.fitted = points;
-  const double radius2 = o.normal_radius * o.normal_radius;
-  const double step2 = o.normal_max_step * o.normal_max_step;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d& p = points[i];
-    const double sigma = o.range_noise_constant + o.range_noise_fraction * p.norm();
-    scan.range_stddev[i] = static_cast<float>(sigma);
-    Eigen::Vector2d sum = p;
-    Eigen::Matrix2d outer = p * p.transpose();
-    int count = 1;
-    for (const int direction : {-1, 1}) {
-      for (int k = 1; k <= o.normal_max_beams; ++k) {
-        const int j = i + direction * k;
-        if (j < 0 || j >= n) break;
-        if ((points[j] - points[j - direction]).squaredNorm() > step2) break;
-        if ((points[j] - p).squaredNorm() > radius2) break;
-        sum += points[j];
-        outer += points[j] * points[j].transpose();
-        ++count;
-      }
-    }
-    if (count < o.min_normal_points) continue;
-    const Eigen::Vector2d mean = sum / count;
-    const Eigen::Matrix2d spread = outer / count - mean * mean.transpose();
-    // Closed-form eigen decomposition of the symmetric 2 x 2 spread.
-    const double a = spread(0, 0), b = spread(0, 1), c = spread(1, 1);
-    const double half_trace = 0.5 * (a + c);
-    const double root = std::sqrt(0.25 * (a - c) * (a - c) + b * b);
-    const double smallest = half_trace - root;
-    const double largest = half_trace + root;
-    const double thickness = std::sqrt(std::max(0.0, smallest));
-    if (thickness > o.line_thickness_constant + o.line_thickness_noise * sigma ||
-        largest < o.min_line_length * o.min_line_length) {
-      continue;
-    }
-    // The eigenvector of the smallest eigenvalue.
-    Eigen::Vector2d normal = std::abs(b) > 1e-15
-                                 ? Eigen::Vector2d(b, smallest - a)
-                                 : (a < c ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1));
-    normal.normalize();
-    if (normal.dot(p) > 0.0) normal = -normal;  // towards the sensor
-    scan.normals[i] = normal;
-    if (o.fit_returns_to_lines) scan.fitted[i] = p - normal * normal.dot(p - mean);
-    ++scan.line_points;
-  }
-
-  // Bucket grid (CSR) over the returns with a normal, for the nearest-neighbour search.
+  for (int i = 0; i < n; ++i) FitReturnNormal(options_, i, &scan);
   if (scan.line_points == 0) return scan;
-  scan.bucket_size = o.initial_correspondence_distance;
-  const double inv = 1.0 / scan.bucket_size;
-  std::vector<Eigen::Vector2i> cell(n);
-  Eigen::Vector2i low = Eigen::Vector2i::Constant(std::numeric_limits<int>::max());
-  Eigen::Vector2i high = Eigen::Vector2i::Constant(std::numeric_limits<int>::min());
-  for (int i = 0; i < n; ++i) {
-    if (scan.normals[i].isZero()) continue;
-    cell[i] = (scan.points[i] * inv).array().floor().cast<int>();
-    low = low.cwiseMin(cell[i]);
-    high = high.cwiseMax(cell[i]);
-  }
-  scan.bucket_min_x = low.x();
-  scan.bucket_min_y = low.y();
-  scan.bucket_width = high.x() - low.x() + 1;
-  scan.bucket_height = high.y() - low.y() + 1;
-  const int buckets = scan.bucket_width * scan.bucket_height;
-  scan.bucket_start.assign(buckets + 1, 0);
-  std::vector<int> bucket_of(n, -1);
-  for (int i = 0; i < n; ++i) {
-    if (scan.normals[i].isZero()) continue;
-    bucket_of[i] = (cell[i].y() - low.y()) * scan.bucket_width + (cell[i].x() - low.x());
-    ++scan.bucket_start[bucket_of[i] + 1];
-  }
-  for (int k = 0; k < buckets; ++k) scan.bucket_start[k + 1] += scan.bucket_start[k];
-  scan.bucket_points.resize(scan.line_points);
-  std::vector<int> fill(scan.bucket_start.begin(), scan.bucket_start.end() - 1);
-  for (int i = 0; i < n; ++i) {
-    if (bucket_of[i] >= 0) scan.bucket_points[fill[bucket_of[i]]++] = i;
-  }
+  BuildBuckets(options_.initial_correspondence_distance, &scan);
   return scan;
 }
 
