@@ -14,33 +14,89 @@ struct Detection {
   float ux, uy;  // unit bisector
 };
 
-}  // namespace
-
-CornerDetector::CornerDetector(const CornerDetectorOptions& options) : options_(options) {
-  options_.ring_samples = std::max(8, std::min(options_.ring_samples, 64));
-  options_.ring_radius = std::max(2, options_.ring_radius);
-  for (int k = 0; k < options_.ring_samples; ++k) {
-    const double a = 2.0 * M_PI * k / options_.ring_samples;
-    ring_dx_.push_back(static_cast<int>(std::lround(options_.ring_radius * std::cos(a))));
-    ring_dy_.push_back(static_cast<int>(std::lround(options_.ring_radius * std::sin(a))));
+// The test of one occupied cell: the classes on the ring around it must show exactly two
+// walls leaving it at a corner angle.
+class RingTest {
+ public:
+  RingTest(const CornerDetectorOptions& options, const std::vector<int>& ring_dx,
+           const std::vector<int>& ring_dy, int width)
+      : n_(options.ring_samples),
+        max_arc_(options.max_arc_samples),
+        max_unknown_(static_cast<int>(options.max_unknown_fraction * n_)),
+        step_rad_(2.0 * M_PI / n_),
+        min_angle_(options.min_corner_angle_deg * M_PI / 180.0),
+        max_angle_(options.max_corner_angle_deg * M_PI / 180.0),
+        offsets_(n_) {
+    for (int k = 0; k < n_; ++k) offsets_[k] = ring_dy[k] * width + ring_dx[k];
   }
-}
 
-std::vector<Corner> CornerDetector::Detect(const ClassifiedGrid& grid) const {
-  std::vector<Corner> corners;
-  if (grid.num_occupied == 0) return corners;
-  const int n = options_.ring_samples;
-  const int r = options_.ring_radius;
-  const int w = grid.width;
-  const double step_rad = 2.0 * M_PI / n;
-  const double min_angle = options_.min_corner_angle_deg * M_PI / 180.0;
-  const double max_angle = options_.max_corner_angle_deg * M_PI / 180.0;
-  const int max_unknown = static_cast<int>(options_.max_unknown_fraction * n);
-  std::vector<int> offsets(n);
-  for (int k = 0; k < n; ++k) offsets[k] = ring_dy_[k] * w + ring_dx_[k];
+  // True when `centre` is a corner cell; sets the unit bisector of its two walls.
+  bool IsCorner(const uint8_t* centre, float* ux, float* uy) const {
+    uint8_t ring[128];  // the ring twice over, so runs can be followed without a modulo
+    int occupied = 0, unknown = 0;
+    for (int k = 0; k < n_; ++k) {
+      const uint8_t c = centre[offsets_[k]];
+      ring[k] = c;
+      occupied += c == kClassOccupied;
+      unknown += c == kClassUnknown;
+    }
+    if (occupied < 2 || occupied > 2 * max_arc_ || unknown > max_unknown_) return false;
+    std::memcpy(ring + n_, ring, n_);
+    double run_centre[2];
+    if (!TwoWalls(ring, run_centre)) return false;
+    double between = std::fabs(run_centre[1] - run_centre[0]);
+    if (between > M_PI) between = 2.0 * M_PI - between;
+    if (between < min_angle_ || between > max_angle_) return false;
+    const float bx = static_cast<float>(std::cos(run_centre[0]) + std::cos(run_centre[1]));
+    const float by = static_cast<float>(std::sin(run_centre[0]) + std::sin(run_centre[1]));
+    const float norm = std::sqrt(bx * bx + by * by);
+    if (norm < 1e-6f) return false;
+    *ux = bx / norm;
+    *uy = by / norm;
+    return true;
+  }
 
+ private:
+  // True when the doubled ring holds exactly two runs of occupied samples, neither wider than
+  // a wall; sets the runs' centres (rad).
+  bool TwoWalls(const uint8_t* ring, double* centres) const {
+    // Find runs of occupied samples, starting after a non-occupied one.
+    int start = 0;
+    while (ring[start] == kClassOccupied) ++start;
+    int runs = 0;
+    double run_centre[3];
+    int run_length[3];
+    for (int i = start + 1; i <= start + n_ && runs <= 2; ++i) {
+      if (ring[i] != kClassOccupied) continue;
+      int len = 0;
+      while (ring[i + len] == kClassOccupied) ++len;
+      if (runs < 3) {
+        run_centre[runs] = (i + (len - 1) * 0.5) * step_rad_;
+        run_length[runs] = len;
+      }
+      ++runs;
+      i += len;
+    }
+    if (runs != 2) return false;
+    if (run_length[0] > max_arc_ || run_length[1] > max_arc_) return false;
+    centres[0] = run_centre[0];
+    centres[1] = run_centre[1];
+    return true;
+  }
+
+  const int n_;
+  const int max_arc_;
+  const int max_unknown_;
+  const double step_rad_;
+  const double min_angle_;
+  const double max_angle_;
+  std::vector<int> offsets_;
+};
+
+// The corner cells of the grid, in raster order.
+std::vector<Detection> FindDetections(const ClassifiedGrid& grid, int r, const RingTest& test) {
   std::vector<Detection> detections;
-  uint8_t ring[128];  // the ring twice over, so runs can be followed without a modulo
+  const int w = grid.width;
   const int x_begin = std::max(grid.min_x, r), x_end = std::min(grid.max_x, grid.width - 1 - r);
   const int y_begin = std::max(grid.min_y, r), y_end = std::min(grid.max_y, grid.height - 1 - r);
   static_assert(kClassOccupied == 2 && kClassFree == 1 && kClassUnknown == 0,
@@ -66,54 +122,20 @@ std::vector<Corner> CornerDetector::Detect(const ClassifiedGrid& grid) const {
           centre[-w] == kClassOccupied && centre[w] == kClassOccupied) {
         continue;
       }
-      int occupied = 0, unknown = 0;
-      for (int k = 0; k < n; ++k) {
-        const uint8_t c = centre[offsets[k]];
-        ring[k] = c;
-        occupied += c == kClassOccupied;
-        unknown += c == kClassUnknown;
-      }
-      if (occupied < 2 || occupied > 2 * options_.max_arc_samples || unknown > max_unknown) {
-        continue;
-      }
-      std::memcpy(ring + n, ring, n);
-      // Find runs of occupied samples, starting after a non-occupied one.
-      int start = 0;
-      while (ring[start] == kClassOccupied) ++start;
-      int runs = 0;
-      double run_centre[3];
-      int run_length[3];
-      for (int i = start + 1; i <= start + n && runs <= 2; ++i) {
-        if (ring[i] != kClassOccupied) continue;
-        int len = 0;
-        while (ring[i + len] == kClassOccupied) ++len;
-        if (runs < 3) {
-          run_centre[runs] = (i + (len - 1) * 0.5) * step_rad;
-          run_length[runs] = len;
-        }
-        ++runs;
-        i += len;
-      }
-      if (runs != 2) continue;
-      if (run_length[0] > options_.max_arc_samples || run_length[1] > options_.max_arc_samples) {
-        continue;
-      }
-      double between = std::fabs(run_centre[1] - run_centre[0]);
-      if (between > M_PI) between = 2.0 * M_PI - between;
-      if (between < min_angle || between > max_angle) continue;
-      float ux = static_cast<float>(std::cos(run_centre[0]) + std::cos(run_centre[1]));
-      float uy = static_cast<float>(std::sin(run_centre[0]) + std::sin(run_centre[1]));
-      const float norm = std::sqrt(ux * ux + uy * uy);
-      if (norm < 1e-6f) continue;
-      detections.push_back({x, y, ux / norm, uy / norm});
+      float ux, uy;
+      if (test.IsCorner(centre, &ux, &uy)) detections.push_back({x, y, ux, uy});
     }
   }
-  if (detections.empty()) return corners;
+  return detections;
+}
 
-  // Cluster detections closer than cluster_radius with a union-find. Detections come in
-  // raster order, so the ones in the rows above are found by binary search in each row's
-  // slice: no image-sized buffer is needed.
-  const int cr = std::max(1, options_.cluster_radius);
+// The cluster of each detection (the index of its first member): detections closer than
+// `cluster_radius` are joined with a union-find. Detections come in raster order, so the
+// ones in the rows above are found by binary search in each row's slice: no image-sized
+// buffer is needed.
+std::vector<int> ClusterDetections(const std::vector<Detection>& detections,
+                                   const ClassifiedGrid& grid, int cluster_radius) {
+  const int cr = std::max(1, cluster_radius);
   const int n_det = static_cast<int>(detections.size());
   std::vector<int> parent(n_det);
   for (int i = 0; i < n_det; ++i) parent[i] = i;
@@ -143,19 +165,31 @@ std::vector<Corner> CornerDetector::Detect(const ClassifiedGrid& grid) const {
       }
     }
   }
+  std::vector<int> cluster(n_det);
+  for (int i = 0; i < n_det; ++i) cluster[i] = find(i);
+  return cluster;
+}
+
+// One corner per cluster whose bisectors agree: at the detections' centroid, along their
+// mean bisector.
+std::vector<Corner> CornersOfClusters(const std::vector<Detection>& detections,
+                                      const std::vector<int>& cluster,
+                                      double orientation_step_deg) {
   struct Sum {
     double x = 0, y = 0, ux = 0, uy = 0;
     int count = 0;
   };
+  const int n_det = static_cast<int>(detections.size());
   std::vector<Sum> sums(n_det);
   for (int i = 0; i < n_det; ++i) {
-    Sum& s = sums[find(i)];
+    Sum& s = sums[cluster[i]];
     s.x += detections[i].x;
     s.y += detections[i].y;
     s.ux += detections[i].ux;
     s.uy += detections[i].uy;
     ++s.count;
   }
+  std::vector<Corner> corners;
   for (int i = 0; i < n_det; ++i) {
     const Sum& s = sums[i];
     if (s.count == 0) continue;
@@ -164,14 +198,37 @@ std::vector<Corner> CornerDetector::Detect(const ClassifiedGrid& grid) const {
     c.x = static_cast<float>(s.x / s.count);
     c.y = static_cast<float>(s.y / s.count);
     double a = std::atan2(s.uy, s.ux);
-    if (options_.orientation_step_deg > 0.0) {
-      const double q = options_.orientation_step_deg * M_PI / 180.0;
+    if (orientation_step_deg > 0.0) {
+      const double q = orientation_step_deg * M_PI / 180.0;
       a = std::round(a / q) * q;
     }
     c.orientation = static_cast<float>(a);
     c.support = s.count;
     corners.push_back(c);
   }
+  return corners;
+}
+
+}  // namespace
+
+CornerDetector::CornerDetector(const CornerDetectorOptions& options) : options_(options) {
+  options_.ring_samples = std::max(8, std::min(options_.ring_samples, 64));
+  options_.ring_radius = std::max(2, options_.ring_radius);
+  for (int k = 0; k < options_.ring_samples; ++k) {
+    const double a = 2.0 * M_PI * k / options_.ring_samples;
+    ring_dx_.push_back(static_cast<int>(std::lround(options_.ring_radius * std::cos(a))));
+    ring_dy_.push_back(static_cast<int>(std::lround(options_.ring_radius * std::sin(a))));
+  }
+}
+
+std::vector<Corner> CornerDetector::Detect(const ClassifiedGrid& grid) const {
+  if (grid.num_occupied == 0) return {};
+  const RingTest test(options_, ring_dx_, ring_dy_, grid.width);
+  const std::vector<Detection> detections = FindDetections(grid, options_.ring_radius, test);
+  if (detections.empty()) return {};
+  const std::vector<int> cluster = ClusterDetections(detections, grid, options_.cluster_radius);
+  std::vector<Corner> corners =
+      CornersOfClusters(detections, cluster, options_.orientation_step_deg);
   if (options_.max_corners > 0 && static_cast<int>(corners.size()) > options_.max_corners) {
     std::stable_sort(corners.begin(), corners.end(),
                      [](const Corner& a, const Corner& b) { return a.support > b.support; });
