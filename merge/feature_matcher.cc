@@ -41,6 +41,44 @@ void RatioMatches(const cv::Mat& query, const cv::Mat& train, int norm, double r
   }
 }
 
+cv::Ptr<cv::Feature2D> CreateFeatures(const FeatureMatcherOptions& options) {
+  if (options.kind == FeatureMatcherOptions::Kind::kAkaze) return cv::AKAZE::create();
+  return cv::ORB::create(options.orb_features);
+}
+
+// Both ways, as OpenCV's BestOf2NearestMatcher does: (index in A, index in B).
+std::set<std::pair<int, int>> MatchBothWays(const cv::Mat& desc_a, const cv::Mat& desc_b,
+                                            double ratio) {
+  std::set<std::pair<int, int>> pairs;
+  RatioMatches(desc_a, desc_b, cv::NORM_HAMMING, ratio, false, &pairs);
+  RatioMatches(desc_b, desc_a, cv::NORM_HAMMING, ratio, true, &pairs);
+  return pairs;
+}
+
+// The partial-affine RANSAC on the matched points: fills the transform, the inliers and
+// m-explore's confidence into `result`. False when RANSAC finds no transform.
+bool EstimateTransform(const std::vector<cv::KeyPoint>& kp_a, const std::vector<cv::KeyPoint>& kp_b,
+                       const std::set<std::pair<int, int>>& pairs, double ransac_threshold,
+                       MergeResult* result) {
+  std::vector<cv::Point2f> src, dst;
+  for (const auto& p : pairs) {
+    src.push_back(kp_b[p.second].pt);
+    dst.push_back(kp_a[p.first].pt);
+  }
+  std::vector<uchar> mask;
+  const cv::Mat affine = cv::estimateAffinePartial2D(src, dst, mask, cv::RANSAC, ransac_threshold);
+  if (affine.empty()) return false;
+  int inliers = 0;
+  for (uchar m : mask) inliers += m != 0;
+  result->inliers = inliers;
+  result->confidence = inliers / (8.0 + 0.3 * pairs.size());
+  result->similarity = result->confidence;
+  const double theta = std::atan2(affine.at<double>(1, 0), affine.at<double>(0, 0));
+  result->cells_b_to_a = Rigid2(affine.at<double>(0, 2), affine.at<double>(1, 2), theta);
+  result->has_transform = true;
+  return true;
+}
+
 }  // namespace
 
 FeatureMatcher::FeatureMatcher(const FeatureMatcherOptions& options) : options_(options) {}
@@ -67,12 +105,7 @@ MergeResult FeatureMatcher::Match(const OccupancyGrid& grid_a, const OccupancyGr
     return finish(RejectReason::kEmptyMap, "a map has no known cell");
   }
   const cv::Mat image_a = GridToGrey(grid_a), image_b = GridToGrey(grid_b);
-  cv::Ptr<cv::Feature2D> features;
-  if (options_.kind == FeatureMatcherOptions::Kind::kAkaze) {
-    features = cv::AKAZE::create();
-  } else {
-    features = cv::ORB::create(options_.orb_features);
-  }
+  const cv::Ptr<cv::Feature2D> features = CreateFeatures(options_);
   std::vector<cv::KeyPoint> kp_a, kp_b;
   cv::Mat desc_a, desc_b;
   try {
@@ -88,36 +121,20 @@ MergeResult FeatureMatcher::Match(const OccupancyGrid& grid_a, const OccupancyGr
   if (kp_a.size() < 2 || kp_b.size() < 2) {
     return finish(RejectReason::kTooFewCorners, "too few features");
   }
-  std::set<std::pair<int, int>> pairs;  // (index in A, index in B)
-  const double ratio = 1.0 - options_.match_conf;
-  RatioMatches(desc_a, desc_b, cv::NORM_HAMMING, ratio, false, &pairs);
-  RatioMatches(desc_b, desc_a, cv::NORM_HAMMING, ratio, true, &pairs);
+  const std::set<std::pair<int, int>> pairs =
+      MatchBothWays(desc_a, desc_b, 1.0 - options_.match_conf);
   result.candidates = static_cast<int>(pairs.size());
   if (static_cast<int>(pairs.size()) < options_.min_matches) {
     return finish(RejectReason::kNoCandidates,
                   std::to_string(pairs.size()) + " feature matches after the ratio test");
   }
-  std::vector<cv::Point2f> src, dst;
-  for (const auto& p : pairs) {
-    src.push_back(kp_b[p.second].pt);
-    dst.push_back(kp_a[p.first].pt);
+  if (!EstimateTransform(kp_a, kp_b, pairs, options_.ransac_threshold, &result)) {
+    return finish(RejectReason::kTooFewInliers, "RANSAC found no transform");
   }
-  std::vector<uchar> mask;
-  const cv::Mat affine =
-      cv::estimateAffinePartial2D(src, dst, mask, cv::RANSAC, options_.ransac_threshold);
-  if (affine.empty()) return finish(RejectReason::kTooFewInliers, "RANSAC found no transform");
-  int inliers = 0;
-  for (uchar m : mask) inliers += m != 0;
-  result.inliers = inliers;
-  result.confidence = inliers / (8.0 + 0.3 * pairs.size());
-  result.similarity = result.confidence;
-  const double theta = std::atan2(affine.at<double>(1, 0), affine.at<double>(0, 0));
-  result.cells_b_to_a = Rigid2(affine.at<double>(0, 2), affine.at<double>(1, 2), theta);
-  result.has_transform = true;
   if (result.confidence <= options_.min_confidence) {
     char buf[160];
     std::snprintf(buf, sizeof(buf), "confidence %.3f (%d inliers of %zu matches) not above %.2f",
-                  result.confidence, inliers, pairs.size(), options_.min_confidence);
+                  result.confidence, result.inliers, pairs.size(), options_.min_confidence);
     return finish(RejectReason::kLowConfidence, buf);
   }
   return finish(RejectReason::kNone, "");
