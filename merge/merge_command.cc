@@ -44,6 +44,67 @@ void PixelTransform(const GridGeometry& a, const GridGeometry& b, const Rigid2& 
   *theta = std::atan2(e.y() - o.y(), e.x() - o.x());
 }
 
+// What the command prints of one estimate: the image-pixel transform and, when rejected, why.
+struct Report {
+  double tx = 0, ty = 0, theta = 0;
+  std::string reason;
+};
+
+Report MakeReport(const LoadedMap& a, const LoadedMap& b, const merge::FrameEstimate& estimate) {
+  const merge::MergeResult& r = estimate.result;
+  Report report;
+  // Without any estimate (rejected early) the transform fields are zero.
+  if (r.has_transform) {
+    PixelTransform(a.grid.geometry, b.grid.geometry, estimate.frame_b_to_a, &report.tx, &report.ty,
+                   &report.theta);
+  }
+  if (!r.accepted) {
+    report.reason = merge::RejectReasonName(r.reason);
+    if (!r.detail.empty()) report.reason += ": " + r.detail;
+  }
+  return report;
+}
+
+void PrintJson(const merge::MergeResult& r, const Report& report) {
+  nlohmann::json j;
+  j["accepted"] = r.accepted;
+  j["tx"] = report.tx;
+  j["ty"] = report.ty;
+  j["theta_deg"] = report.theta * 180.0 / M_PI;
+  j["similarity"] = r.similarity;
+  j["wall_agreement"] = r.wall_agreement;
+  j["inliers"] = r.inliers;
+  j["time_ms"] = r.time_ms;
+  // Which stage decided, and each stage's CPU ms (the fallback's is 0 when it did not run).
+  if (!r.stage.empty()) j["stage"] = r.stage;
+  j["stage_cpu_ms"] = {{"detect", r.stage_ms[0]},     {"describe", r.stage_ms[1]},
+                       {"candidates", r.stage_ms[2]}, {"ransac", r.stage_ms[3]},
+                       {"verify", r.stage_ms[4]},     {"fallback", r.stage_ms[5]},
+                       {"dense", r.stage_ms[6]}};
+  if (!r.accepted) j["reason"] = report.reason;
+  std::cout << j.dump() << std::endl;
+}
+
+void PrintText(const merge::MergeResult& r, const Report& report, const std::string& method) {
+  std::cout << (r.accepted ? "accepted" : "rejected") << " (" << method << ")\n"
+            << "tx " << report.tx << " ty " << report.ty << " theta_deg "
+            << report.theta * 180.0 / M_PI << "\n"
+            << "similarity " << r.similarity << " wall_agreement " << r.wall_agreement
+            << " inliers " << r.inliers << " time_ms " << r.time_ms << "\n";
+  if (!r.accepted) std::cout << "reason: " << report.reason << "\n";
+}
+
+void WriteMerged(const LoadedMap& a, const LoadedMap& b, const merge::FrameEstimate& estimate,
+                 const std::string& out_path) {
+  if (!estimate.result.accepted) {
+    std::cerr << "not writing " << out_path << ": the maps were not merged\n";
+    return;
+  }
+  const OccupancyGrid merged =
+      merge::FuseGrids({{&a.grid, Rigid2::Identity()}, {&b.grid, estimate.frame_b_to_a}});
+  SaveGridImage(merged, out_path);
+}
+
 }  // namespace
 
 int RunMergeCommand(int argc, char** argv) {
@@ -69,51 +130,13 @@ int RunMergeCommand(int argc, char** argv) {
     cv::setNumThreads(1);
     const std::unique_ptr<merge::MapMatcher> matcher = merge::CreateMatcher(method);
     const merge::FrameEstimate estimate = merge::EstimateFrameTransform(*matcher, a.grid, b.grid);
-    const merge::MergeResult& r = estimate.result;
-    double tx = 0, ty = 0, theta = 0;
-    // Without any estimate (rejected early) the transform fields are zero.
-    if (r.has_transform) {
-      PixelTransform(a.grid.geometry, b.grid.geometry, estimate.frame_b_to_a, &tx, &ty, &theta);
-    }
-    std::string reason;
-    if (!r.accepted) {
-      reason = merge::RejectReasonName(r.reason);
-      if (!r.detail.empty()) reason += ": " + r.detail;
-    }
+    const Report report = MakeReport(a, b, estimate);
     if (json) {
-      nlohmann::json j;
-      j["accepted"] = r.accepted;
-      j["tx"] = tx;
-      j["ty"] = ty;
-      j["theta_deg"] = theta * 180.0 / M_PI;
-      j["similarity"] = r.similarity;
-      j["wall_agreement"] = r.wall_agreement;
-      j["inliers"] = r.inliers;
-      j["time_ms"] = r.time_ms;
-      // Which stage decided, and each stage's CPU ms (the fallback's is 0 when it did not run).
-      if (!r.stage.empty()) j["stage"] = r.stage;
-      j["stage_cpu_ms"] = {{"detect", r.stage_ms[0]},     {"describe", r.stage_ms[1]},
-                           {"candidates", r.stage_ms[2]}, {"ransac", r.stage_ms[3]},
-                           {"verify", r.stage_ms[4]},     {"fallback", r.stage_ms[5]},
-                           {"dense", r.stage_ms[6]}};
-      if (!r.accepted) j["reason"] = reason;
-      std::cout << j.dump() << std::endl;
+      PrintJson(estimate.result, report);
     } else {
-      std::cout << (r.accepted ? "accepted" : "rejected") << " (" << matcher->name() << ")\n"
-                << "tx " << tx << " ty " << ty << " theta_deg " << theta * 180.0 / M_PI << "\n"
-                << "similarity " << r.similarity << " wall_agreement " << r.wall_agreement
-                << " inliers " << r.inliers << " time_ms " << r.time_ms << "\n";
-      if (!r.accepted) std::cout << "reason: " << reason << "\n";
+      PrintText(estimate.result, report, matcher->name());
     }
-    if (!out_path.empty()) {
-      if (r.accepted) {
-        const OccupancyGrid merged =
-            merge::FuseGrids({{&a.grid, Rigid2::Identity()}, {&b.grid, estimate.frame_b_to_a}});
-        SaveGridImage(merged, out_path);
-      } else {
-        std::cerr << "not writing " << out_path << ": the maps were not merged\n";
-      }
-    }
+    if (!out_path.empty()) WriteMerged(a, b, estimate, out_path);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << std::endl;
     return kExitBadInput;
