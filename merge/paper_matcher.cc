@@ -225,6 +225,63 @@ void WallCells(const ClassifiedGrid& g, std::vector<float>* wx, std::vector<floa
   }
 }
 
+// The normal equations of one Gauss-Newton step on (theta, tx, ty), before damping.
+struct NormalEquations {
+  double h[3][3] = {{0}};
+  double g[3] = {0};
+  int used = 0;  // wall points that took part
+};
+
+// The sampled walls of B (every `step`-th, relative to their centroid cx, cy) under the pose
+// (theta, px, py), against A's distance field; walls in A's unknown space or farther than
+// max_distance from A's walls are left out.
+NormalEquations AccumulateNormalEquations(const ClassifiedGrid& a, const DistanceField& da,
+                                          const std::vector<float>& wx,
+                                          const std::vector<float>& wy, size_t step, double cx,
+                                          double cy, double theta, double px, double py,
+                                          double max_distance) {
+  NormalEquations ne;
+  const double c = std::cos(theta), s = std::sin(theta);
+  for (size_t i = 0; i < wx.size(); i += step) {
+    const double bx = wx[i] - cx, by = wy[i] - cy;
+    const double rx = c * bx - s * by, ry = s * bx + c * by;
+    const double x = px + rx, y = py + ry;
+    const int ix = RoundToInt(x), iy = RoundToInt(y);
+    if (a.AtOr(ix, iy) == kClassUnknown) continue;
+    double gx, gy;
+    const double d = da.InterpolateWithGradient(x, y, &gx, &gy);
+    if (d > max_distance) continue;
+    // d(x)/d(theta) = (-ry, rx).
+    const double j[3] = {gx * -ry + gy * rx, gx, gy};
+    for (int r = 0; r < 3; ++r) {
+      ne.g[r] += j[r] * d;
+      for (int k = 0; k < 3; ++k) ne.h[r][k] += j[r] * j[k];
+    }
+    ++ne.used;
+  }
+  return ne;
+}
+
+double Determinant3(const double m[3][3]) {
+  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+}
+
+// Solves h delta = -g by Cramer's rule; false when h is (nearly) singular.
+bool SolveStep(const double h[3][3], const double g[3], double delta[3]) {
+  const double det = Determinant3(h);
+  if (std::fabs(det) < 1e-12) return false;
+  for (int col = 0; col < 3; ++col) {
+    double m[3][3];
+    for (int r = 0; r < 3; ++r) {
+      for (int k = 0; k < 3; ++k) m[r][k] = (k == col) ? -g[r] : h[r][k];
+    }
+    delta[col] = Determinant3(m) / det;
+  }
+  return true;
+}
+
 // Gauss-Newton on the distance from B's walls to A's walls, over (theta, tx, ty) about the
 // walls' centroid. Walls landing in A's unknown space or far from A's walls are ignored.
 Pose RefineOnDistanceField(const ClassifiedGrid& a, const DistanceField& da,
@@ -244,45 +301,13 @@ Pose RefineOnDistanceField(const ClassifiedGrid& a, const DistanceField& da,
   double px = start.X(cx, cy), py = start.Y(cx, cy);
   double max_distance = 3.0;
   for (int it = 0; it < iterations; ++it) {
-    const double c = std::cos(theta), s = std::sin(theta);
-    double h[3][3] = {{0}}, g[3] = {0};
-    int used = 0;
-    for (size_t i = 0; i < wx.size(); i += step) {
-      const double bx = wx[i] - cx, by = wy[i] - cy;
-      const double rx = c * bx - s * by, ry = s * bx + c * by;
-      const double x = px + rx, y = py + ry;
-      const int ix = RoundToInt(x), iy = RoundToInt(y);
-      if (a.AtOr(ix, iy) == kClassUnknown) continue;
-      double gx, gy;
-      const double d = da.InterpolateWithGradient(x, y, &gx, &gy);
-      if (d > max_distance) continue;
-      // d(x)/d(theta) = (-ry, rx).
-      const double j[3] = {gx * -ry + gy * rx, gx, gy};
-      for (int r = 0; r < 3; ++r) {
-        g[r] += j[r] * d;
-        for (int k = 0; k < 3; ++k) h[r][k] += j[r] * j[k];
-      }
-      ++used;
-    }
-    if (used < 10) break;
+    NormalEquations ne =
+        AccumulateNormalEquations(a, da, wx, wy, step, cx, cy, theta, px, py, max_distance);
+    if (ne.used < 10) break;
     // Levenberg damping keeps steps small where the field is flat.
-    for (int r = 0; r < 3; ++r) h[r][r] += 1e-3 * used + 1e-9;
-    // Solve the 3x3 system by Cramer's rule.
-    const double det = h[0][0] * (h[1][1] * h[2][2] - h[1][2] * h[2][1]) -
-                       h[0][1] * (h[1][0] * h[2][2] - h[1][2] * h[2][0]) +
-                       h[0][2] * (h[1][0] * h[2][1] - h[1][1] * h[2][0]);
-    if (std::fabs(det) < 1e-12) break;
+    for (int r = 0; r < 3; ++r) ne.h[r][r] += 1e-3 * ne.used + 1e-9;
     double delta[3];
-    for (int col = 0; col < 3; ++col) {
-      double m[3][3];
-      for (int r = 0; r < 3; ++r) {
-        for (int k = 0; k < 3; ++k) m[r][k] = (k == col) ? -g[r] : h[r][k];
-      }
-      delta[col] = (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-                    m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                    m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])) /
-                   det;
-    }
+    if (!SolveStep(ne.h, ne.g, delta)) break;
     // Never move far from the hypothesis: this refines, it does not search.
     delta[0] = std::max(-1.0 * kDeg, std::min(1.0 * kDeg, delta[0]));
     delta[1] = std::max(-1.0, std::min(1.0, delta[1]));
