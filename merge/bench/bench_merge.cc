@@ -558,102 +558,103 @@ void PrintTables(const std::vector<SourceMap>& maps, int repeats) {
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Benchmark of the map mergers on real maps"};
+// The bench's command line.
+struct BenchConfig {
   std::string maps_dir =
       mrslam::DataDirectory(std::string(MRSLAM_SOURCE_DIR) + "/../shared") + "/maps";
-  std::string methods_arg = "paper,akaze,orb";
+  std::string methods = "paper,akaze,orb";
   bool json = false, quick = false, verbose = false, no_tables = false;
   int pairs_per_cell = 6, window = 360, negatives_per_map = 12, big_pairs = 6, repeats_1024 = 3;
   double degrade = 1.0;
   uint64_t seed = 7;
   std::string split = "all";
   int real_window = 512;
-  app.add_option("--maps-dir", maps_dir,
-                 "folder of map folders (default $MRSLAM_DATA_DIR/maps, else ../shared/maps)");
-  app.add_option("--methods", methods_arg,
-                 "comma-separated: paper,paper-first,paper-fallback,paper-exact,akaze,orb");
-  app.add_option("--pairs", pairs_per_cell, "positive pairs per map and overlap");
-  app.add_option("--negatives", negatives_per_map, "non-overlapping pairs per map");
-  app.add_option("--window", window, "window size in cells");
-  app.add_option("--big-pairs", big_pairs, "1024 x 1024 pairs");
-  app.add_option("--repeat-1024", repeats_1024, "runs per 1024 x 1024 pair for the best-of time");
-  app.add_option("--degrade", degrade, "degradation strength (0: none)");
-  app.add_option("--seed", seed, "random seed");
-  app.add_option("--split", split,
-                 "tuning | validation | all: the halves of docs/data_split.md to run on")
-      ->check(CLI::IsMember({"tuning", "validation", "all"}));
-  app.add_option("--real-window", real_window, "window size of the real re-mapped pairs");
-  app.add_flag("--json", json, "print one JSON object");
-  app.add_flag("--quick", quick, "fewer pairs, no tables");
-  app.add_flag("--verbose", verbose, "print every pair");
-  app.add_flag("--no-tables", no_tables, "skip Tables 1 and 2");
   // Tuning knobs of the paper matcher (defaults: PaperMatcherOptions' own).
   mrslam::merge::PaperMatcherOptions tuned;
-  app.add_option("--max-unknown", tuned.corners.max_unknown_fraction, "paper: corner ring unknown");
-  app.add_option("--min-angle", tuned.corners.min_corner_angle_deg, "paper: corner angle min");
-  app.add_option("--max-angle", tuned.corners.max_corner_angle_deg, "paper: corner angle max");
-  app.add_option("--ring-radius", tuned.corners.ring_radius, "paper: corner ring radius");
-  app.add_option("--radius", tuned.descriptor.max_radius, "paper: descriptor radius");
-  app.add_option("--max-corners", tuned.corners.max_corners, "paper: corners kept");
-  app.add_option("--rings", tuned.descriptor.rings, "paper: descriptor rings");
-  app.add_option("--per-corner", tuned.max_candidates_per_corner, "paper: candidates per corner");
-  app.add_option("--min-agree", tuned.consistency.min_wall_agreement, "paper: wall agreement");
-  app.add_option("--min-walls", tuned.consistency.min_agreeing_walls, "paper: agreeing walls");
-  app.add_option("--iterations", tuned.ransac.iterations, "paper: RANSAC iterations");
-  app.add_option("--hypotheses", tuned.ransac.hypotheses, "paper: hypotheses");
-  CLI11_PARSE(app, argc, argv);
-  if (quick) {
-    pairs_per_cell = 2;
-    negatives_per_map = 2;
-    big_pairs = 2;
-    repeats_1024 = 1;
-    no_tables = true;
-  }
-  cv::setNumThreads(1);  // one core, as the target says
+};
 
-  std::vector<SourceMap> maps;
-  try {
-    maps = LoadMaps(maps_dir);
-  } catch (const std::exception& e) {
-    std::cerr << "cannot read maps from " << maps_dir << ": " << e.what() << "\n";
-    return mrslam::kExitBadInput;
-  }
-  if (maps.size() < 2) {
-    std::cerr << "need at least two maps in " << maps_dir << "\n";
-    return mrslam::kExitBadInput;
-  }
-  std::vector<std::unique_ptr<mrslam::merge::MapMatcher>> matchers;
-  std::stringstream ss(methods_arg);
+void AddOptions(CLI::App* app, BenchConfig* c) {
+  app->add_option("--maps-dir", c->maps_dir,
+                  "folder of map folders (default $MRSLAM_DATA_DIR/maps, else ../shared/maps)");
+  app->add_option("--methods", c->methods,
+                  "comma-separated: paper,paper-first,paper-fallback,paper-exact,akaze,orb");
+  app->add_option("--pairs", c->pairs_per_cell, "positive pairs per map and overlap");
+  app->add_option("--negatives", c->negatives_per_map, "non-overlapping pairs per map");
+  app->add_option("--window", c->window, "window size in cells");
+  app->add_option("--big-pairs", c->big_pairs, "1024 x 1024 pairs");
+  app->add_option("--repeat-1024", c->repeats_1024,
+                  "runs per 1024 x 1024 pair for the best-of time");
+  app->add_option("--degrade", c->degrade, "degradation strength (0: none)");
+  app->add_option("--seed", c->seed, "random seed");
+  app->add_option("--split", c->split,
+                  "tuning | validation | all: the halves of docs/data_split.md to run on")
+      ->check(CLI::IsMember({"tuning", "validation", "all"}));
+  app->add_option("--real-window", c->real_window, "window size of the real re-mapped pairs");
+  app->add_flag("--json", c->json, "print one JSON object");
+  app->add_flag("--quick", c->quick, "fewer pairs, no tables");
+  app->add_flag("--verbose", c->verbose, "print every pair");
+  app->add_flag("--no-tables", c->no_tables, "skip Tables 1 and 2");
+}
+
+void AddPaperOptions(CLI::App* app, mrslam::merge::PaperMatcherOptions* t) {
+  app->add_option("--max-unknown", t->corners.max_unknown_fraction, "paper: corner ring unknown");
+  app->add_option("--min-angle", t->corners.min_corner_angle_deg, "paper: corner angle min");
+  app->add_option("--max-angle", t->corners.max_corner_angle_deg, "paper: corner angle max");
+  app->add_option("--ring-radius", t->corners.ring_radius, "paper: corner ring radius");
+  app->add_option("--radius", t->descriptor.max_radius, "paper: descriptor radius");
+  app->add_option("--max-corners", t->corners.max_corners, "paper: corners kept");
+  app->add_option("--rings", t->descriptor.rings, "paper: descriptor rings");
+  app->add_option("--per-corner", t->max_candidates_per_corner, "paper: candidates per corner");
+  app->add_option("--min-agree", t->consistency.min_wall_agreement, "paper: wall agreement");
+  app->add_option("--min-walls", t->consistency.min_agreeing_walls, "paper: agreeing walls");
+  app->add_option("--iterations", t->ransac.iterations, "paper: RANSAC iterations");
+  app->add_option("--hypotheses", t->ransac.hypotheses, "paper: hypotheses");
+}
+
+void ApplyQuick(BenchConfig* c) {
+  if (!c->quick) return;
+  c->pairs_per_cell = 2;
+  c->negatives_per_map = 2;
+  c->big_pairs = 2;
+  c->repeats_1024 = 1;
+  c->no_tables = true;
+}
+
+// The matchers named in `methods`; false (with the reason on stderr) on an unknown name.
+bool CreateMatchers(const BenchConfig& c,
+                    std::vector<std::unique_ptr<mrslam::merge::MapMatcher>>* matchers) {
+  std::stringstream ss(c.methods);
   std::string token;
   while (std::getline(ss, token, ',')) {
     try {
       if (token == "paper" || token == "paper-first" || token == "paper-fallback") {
         // paper-first: the first stage alone; paper-fallback: without the dense stage.
         mrslam::merge::StagedMatcherOptions staged;
-        staged.first = tuned;
+        staged.first = c.tuned;
         staged.fallback_enabled = token != "paper-first";
         staged.dense_enabled = token == "paper";
-        matchers.push_back(std::make_unique<mrslam::merge::StagedMatcher>(staged, token));
+        matchers->push_back(std::make_unique<mrslam::merge::StagedMatcher>(staged, token));
       } else {
-        matchers.push_back(mrslam::merge::CreateMatcher(token));
+        matchers->push_back(mrslam::merge::CreateMatcher(token));
       }
     } catch (const std::invalid_argument& e) {
       std::cerr << e.what() << "\n";
-      return mrslam::kExitBadInput;
+      return false;
     }
   }
+  return true;
+}
 
-  std::mt19937_64 rng(seed);
+// Positive pairs of every map at each overlap, then negative pairs of different maps.
+std::vector<BenchPair> MakeSyntheticPairs(const std::vector<SourceMap>& maps, const BenchConfig& c,
+                                          std::mt19937_64& rng) {
   std::vector<BenchPair> pairs;
   const double overlaps[] = {0.3, 0.5, 0.7};
   for (const SourceMap& m : maps) {
     for (double overlap : overlaps) {
-      for (int k = 0; k < pairs_per_cell; ++k) {
+      for (int k = 0; k < c.pairs_per_cell; ++k) {
         BenchPair p;
-        if (MakePositive(m, window, overlap, rng, degrade, false, &p)) {
+        if (MakePositive(m, c.window, overlap, rng, c.degrade, false, &p)) {
           p.half = HalfOf(m.name);
           pairs.push_back(std::move(p));
         }
@@ -661,50 +662,50 @@ int main(int argc, char** argv) {
     }
   }
   for (size_t i = 0; i < maps.size(); ++i) {
-    for (int k = 0; k < negatives_per_map; ++k) {
+    for (int k = 0; k < c.negatives_per_map; ++k) {
       const size_t j = (i + 1 + k % (maps.size() - 1)) % maps.size();
       BenchPair p;
-      if (MakeNegative(maps[i], maps[j], window, rng, degrade, &p)) {
+      if (MakeNegative(maps[i], maps[j], c.window, rng, c.degrade, &p)) {
         const Half hi = HalfOf(maps[i].name), hj = HalfOf(maps[j].name);
         p.half = hi == hj ? hi : Half::kMixed;
         pairs.push_back(std::move(p));
       }
     }
   }
+  return pairs;
+}
+
+// 1024 x 1024 positive pairs from the maps large enough for them, for the timings.
+std::vector<BenchPair> MakeBigPairs(const std::vector<SourceMap>& maps, const BenchConfig& c,
+                                    std::mt19937_64& rng) {
   std::vector<BenchPair> big;
   std::vector<const SourceMap*> large;
   for (const SourceMap& m : maps) {
     if (m.grid.width() >= 1536 && m.grid.height() >= 1024) large.push_back(&m);
   }
-  for (int k = 0; k < big_pairs && !large.empty(); ++k) {
+  for (int k = 0; k < c.big_pairs && !large.empty(); ++k) {
     BenchPair p;
-    if (MakePositive(*large[k % large.size()], 1024, 0.5, rng, degrade, true, &p)) {
+    if (MakePositive(*large[k % large.size()], 1024, 0.5, rng, c.degrade, true, &p)) {
       big.push_back(std::move(p));
     }
   }
+  return big;
+}
 
-  // The real pairs draw from their own generator, so that they do not move the others.
-  std::mt19937_64 real_rng(seed + 1);
-  for (BenchPair& p : MakeRealPairs(maps_dir, real_window, real_rng)) pairs.push_back(std::move(p));
-  // The pairs are drawn for every map, then filtered: a half's pairs are the same whichever
-  // --split is asked for.
+// The pairs are drawn for every map, then filtered: a half's pairs are the same whichever
+// --split is asked for.
+void KeepSplit(const std::string& split, std::vector<BenchPair>* pairs) {
   const auto wanted = [&](const BenchPair& p) {
     if (split == "all") return true;
     return p.half == (split == "tuning" ? Half::kTuning : Half::kValidation);
   };
-  pairs.erase(
-      std::remove_if(pairs.begin(), pairs.end(), [&](const BenchPair& p) { return !wanted(p); }),
-      pairs.end());
+  pairs->erase(
+      std::remove_if(pairs->begin(), pairs->end(), [&](const BenchPair& p) { return !wanted(p); }),
+      pairs->end());
+}
 
-  std::vector<MethodStats> stats;
-  for (const auto& matcher : matchers) {
-    MethodStats s;
-    s.method = matcher->name();
-    for (const BenchPair& p : pairs) Evaluate(*matcher, p, false, verbose, 1, &s);
-    for (const BenchPair& p : big) Evaluate(*matcher, p, true, verbose, repeats_1024, &s);
-    stats.push_back(std::move(s));
-  }
-
+// The groups that some method has pairs of, in report order.
+std::vector<std::string> GroupNames(const std::vector<MethodStats>& stats) {
   std::vector<std::string> group_names;
   for (const char* g : {"tuning", "validation", "mixed", "real tuning", "real validation"}) {
     for (const MethodStats& s : stats) {
@@ -714,65 +715,80 @@ int main(int argc, char** argv) {
       }
     }
   }
-  auto num = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
-  auto group_json = [&](const GroupStats& g) {
-    nlohmann::json j;
-    j["positives"] = g.positives;
-    j["correct"] = g.correct;
-    j["wrong_accepts"] = g.wrong_accepts;
-    j["negatives"] = g.negatives;
-    j["false_accepts"] = g.false_accepts;
-    j["median_err_cells"] = num(Median(g.err_cells));
-    j["median_err_deg"] = num(Median(g.err_deg));
-    j["median_ms"] = num(Median(g.ms));
-    j["correct_by_stage"] = g.correct_by_stage;
-    return j;
-  };
-  if (json) {
-    nlohmann::json out;
-    out["split"] = split;
-    out["tuning_maps"] = kTuningMaps;
-    out["validation_maps"] = kValidationMaps;
-    out["methods"] = nlohmann::json::array();
-    for (const MethodStats& s : stats) {
-      nlohmann::json j = group_json(AllSynthetic(s));
-      j["method"] = s.method;
-      j["median_ms_1024"] = num(Median(s.ms_1024));
-      j["best_ms_1024"] = num(Median(s.best_1024));
-      for (const std::string& g : group_names) {
-        if (s.groups.count(g)) j["groups"][g] = group_json(s.groups.at(g));
-      }
-      out["methods"].push_back(j);
+  return group_names;
+}
+
+nlohmann::json Num(double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); }
+
+nlohmann::json GroupJson(const GroupStats& g) {
+  nlohmann::json j;
+  j["positives"] = g.positives;
+  j["correct"] = g.correct;
+  j["wrong_accepts"] = g.wrong_accepts;
+  j["negatives"] = g.negatives;
+  j["false_accepts"] = g.false_accepts;
+  j["median_err_cells"] = Num(Median(g.err_cells));
+  j["median_err_deg"] = Num(Median(g.err_deg));
+  j["median_ms"] = Num(Median(g.ms));
+  j["correct_by_stage"] = g.correct_by_stage;
+  return j;
+}
+
+void PrintJson(const std::string& split, const std::vector<MethodStats>& stats) {
+  const std::vector<std::string> group_names = GroupNames(stats);
+  nlohmann::json out;
+  out["split"] = split;
+  out["tuning_maps"] = kTuningMaps;
+  out["validation_maps"] = kValidationMaps;
+  out["methods"] = nlohmann::json::array();
+  for (const MethodStats& s : stats) {
+    nlohmann::json j = GroupJson(AllSynthetic(s));
+    j["method"] = s.method;
+    j["median_ms_1024"] = Num(Median(s.ms_1024));
+    j["best_ms_1024"] = Num(Median(s.best_1024));
+    for (const std::string& g : group_names) {
+      if (s.groups.count(g)) j["groups"][g] = GroupJson(s.groups.at(g));
     }
-    std::cout << out.dump() << std::endl;
-    return 0;
+    out["methods"].push_back(j);
   }
+  std::cout << out.dump() << std::endl;
+}
+
+void PrintHeader(const BenchConfig& c, size_t num_maps, size_t num_pairs, size_t num_big) {
   std::printf(
       "mrslam-bench-merge: split %s, %zu maps, %zu pairs (%d cells, overlap 30/50/70%%; real "
       "pairs %d cells, 50%%), %zu 1024x1024 pairs, degrade %.1f, seed %llu, one thread\n",
-      split.c_str(), maps.size(), pairs.size(), window, real_window, big.size(), degrade,
-      static_cast<unsigned long long>(seed));
+      c.split.c_str(), num_maps, num_pairs, c.window, c.real_window, num_big, c.degrade,
+      static_cast<unsigned long long>(c.seed));
   std::printf("tuning maps:");
   for (const char* m : kTuningMaps) std::printf(" %s", m);
   std::printf("; validation maps:");
   for (const char* m : kValidationMaps) std::printf(" %s", m);
+}
+
+void PrintGroupRow(const std::string& method, const std::string& name, const GroupStats& g) {
+  std::printf("%-12s %-16s %9d %9d %6.1f%% %10d %7d %10d %9.2f %9.2f %10.1f ", method.c_str(),
+              name.c_str(), g.positives, g.correct,
+              g.positives ? 100.0 * g.correct / g.positives : 0.0, g.wrong_accepts, g.negatives,
+              g.false_accepts, Median(g.err_cells), Median(g.err_deg), Median(g.ms));
+  for (const auto& [stage, n] : g.correct_by_stage) std::printf(" %s=%d", stage.c_str(), n);
+  std::printf("\n");
+}
+
+void PrintGroupTable(const std::vector<MethodStats>& stats) {
   std::printf("\n\n%-12s %-16s %9s %9s %7s %10s %7s %10s %9s %9s %10s  %s\n", "method", "pairs",
               "positives", "correct", "rate", "wrong_acc", "negat.", "false_acc", "err_cell",
               "err_deg", "median_ms", "correct by stage");
-  auto print_row = [](const std::string& method, const std::string& name, const GroupStats& g) {
-    std::printf("%-12s %-16s %9d %9d %6.1f%% %10d %7d %10d %9.2f %9.2f %10.1f ", method.c_str(),
-                name.c_str(), g.positives, g.correct,
-                g.positives ? 100.0 * g.correct / g.positives : 0.0, g.wrong_accepts, g.negatives,
-                g.false_accepts, Median(g.err_cells), Median(g.err_deg), Median(g.ms));
-    for (const auto& [stage, n] : g.correct_by_stage) std::printf(" %s=%d", stage.c_str(), n);
-    std::printf("\n");
-  };
+  const std::vector<std::string> group_names = GroupNames(stats);
   for (const MethodStats& s : stats) {
     for (const std::string& g : group_names) {
-      if (s.groups.count(g)) print_row(s.method, g, s.groups.at(g));
+      if (s.groups.count(g)) PrintGroupRow(s.method, g, s.groups.at(g));
     }
-    print_row(s.method, "all synthetic", AllSynthetic(s));
+    PrintGroupRow(s.method, "all synthetic", AllSynthetic(s));
   }
+}
+
+void PrintTimings(const std::vector<MethodStats>& stats, int repeats_1024) {
   std::printf("\n1024x1024 pairs (all maps; timing): median CPU ms");
   for (const MethodStats& s : stats) std::printf("  %s %.1f", s.method.c_str(), Median(s.ms_1024));
   // The speed target is relative to m-explore's pipeline in the same run.
@@ -804,6 +820,9 @@ int main(int argc, char** argv) {
               repeats_1024);
   for (const MethodStats& s : stats)
     std::printf("  %s %.1f", s.method.c_str(), Median(s.best_1024));
+}
+
+void PrintCorrectAndReasons(const std::vector<MethodStats>& stats) {
   std::printf("\n1024x1024 pairs correct:");
   for (const MethodStats& s : stats)
     std::printf("  %s %d/%d", s.method.c_str(), s.correct_1024, s.positives_1024);
@@ -813,6 +832,62 @@ int main(int argc, char** argv) {
     for (const auto& kv : s.reasons) std::printf(" %s=%d", kv.first.c_str(), kv.second);
     std::printf("\n");
   }
-  if (!no_tables) PrintTables(maps, 5);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Benchmark of the map mergers on real maps"};
+  BenchConfig config;
+  AddOptions(&app, &config);
+  AddPaperOptions(&app, &config.tuned);
+  CLI11_PARSE(app, argc, argv);
+  ApplyQuick(&config);
+  cv::setNumThreads(1);  // one core, as the target says
+
+  std::vector<SourceMap> maps;
+  try {
+    maps = LoadMaps(config.maps_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "cannot read maps from " << config.maps_dir << ": " << e.what() << "\n";
+    return mrslam::kExitBadInput;
+  }
+  if (maps.size() < 2) {
+    std::cerr << "need at least two maps in " << config.maps_dir << "\n";
+    return mrslam::kExitBadInput;
+  }
+  std::vector<std::unique_ptr<mrslam::merge::MapMatcher>> matchers;
+  if (!CreateMatchers(config, &matchers)) return mrslam::kExitBadInput;
+
+  std::mt19937_64 rng(config.seed);
+  std::vector<BenchPair> pairs = MakeSyntheticPairs(maps, config, rng);
+  const std::vector<BenchPair> big = MakeBigPairs(maps, config, rng);
+  // The real pairs draw from their own generator, so that they do not move the others.
+  std::mt19937_64 real_rng(config.seed + 1);
+  for (BenchPair& p : MakeRealPairs(config.maps_dir, config.real_window, real_rng)) {
+    pairs.push_back(std::move(p));
+  }
+  KeepSplit(config.split, &pairs);
+
+  std::vector<MethodStats> stats;
+  for (const auto& matcher : matchers) {
+    MethodStats s;
+    s.method = matcher->name();
+    for (const BenchPair& p : pairs) Evaluate(*matcher, p, false, config.verbose, 1, &s);
+    for (const BenchPair& p : big) {
+      Evaluate(*matcher, p, true, config.verbose, config.repeats_1024, &s);
+    }
+    stats.push_back(std::move(s));
+  }
+
+  if (config.json) {
+    PrintJson(config.split, stats);
+    return 0;
+  }
+  PrintHeader(config, maps.size(), pairs.size(), big.size());
+  PrintGroupTable(stats);
+  PrintTimings(stats, config.repeats_1024);
+  PrintCorrectAndReasons(stats);
+  if (!config.no_tables) PrintTables(maps, 5);
   return 0;
 }
