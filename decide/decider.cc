@@ -53,25 +53,56 @@ void Decider::ReportPose(const std::string& robot, const Rigid2& pose_in_own_map
   if (it != records_.end()) it->second.pose = pose_in_own_map;
 }
 
-RoundResult Decider::Decide(double time_s, const std::vector<MapGroup>& groups) {
-  if (start_time_s_ < 0.0) start_time_s_ = time_s;
-  RoundResult result;
-  DecisionInput input;
-  std::vector<std::string> view_robot;  // robot name per view
-  RoundSummary summary;
-  summary.time_s = time_s - start_time_s_;
-  for (const std::string& r : robots_) {
-    if (!IsFailed(records_[r], time_s)) ++summary.live_robots;
-  }
+// A group's share of the round: its robots' views, its candidates and its cost map.
+struct Decider::GroupWork {
+  const MapGroup* group;
+  std::vector<int> views;  // indices into input.robots
+  int first_candidate = 0;
+  int num_candidates = 0;
+  nav::CostMap cost_map;
+  std::vector<std::vector<std::string>> barred;  // per candidate: robots held back from it
+};
 
-  struct GroupWork {
-    const MapGroup* group;
-    std::vector<int> views;  // indices into input.robots
-    int first_candidate = 0;
-    int num_candidates = 0;
-    nav::CostMap cost_map;
-    std::vector<std::vector<std::string>> barred;  // per candidate: robots held back from it
-  };
+RobotView Decider::ViewOf(const MapGroup& group, const GroupMember& member, RobotRecord* record,
+                          double time_s) const {
+  RobotView view;
+  view.name = member.robot;
+  view.group = group.name;
+  view.position = member.map_to_group * record->pose->translation();
+  const bool failed = IsFailed(*record, time_s);
+  if (failed) {
+    view.state = NavState::kFailure;
+    record->has_order = false;  // its target goes back to the pool
+  } else if (record->report) {
+    view.state = record->report->state;
+    view.drest = record->report->drest;
+    view.mapkno = record->report->mapkno;
+    view.dtrav = record->report->dtrav;
+    if (record->report->has_target) {
+      view.has_target = true;
+      view.target = member.map_to_group * record->report->target;
+    }
+  } else {
+    view.state = NavState::kPause;  // alive but not reporting yet
+  }
+  // An order just sent counts as followed until the status catches up with it.
+  if (!failed && record->has_order &&
+      (!record->report || record->report->target_id != record->order_id) &&
+      time_s - record->order_time_s < options_.order_settle_s) {
+    view.state = NavState::kOperation;
+    view.has_target = true;
+    view.target = member.map_to_group * record->order_point;
+  } else if (!failed && record->has_order && view.has_target) {
+    view.target = member.map_to_group * record->order_point;
+  }
+  return view;
+}
+
+std::vector<Decider::GroupWork> Decider::BuildViews(double time_s,
+                                                    const std::vector<MapGroup>& groups,
+                                                    DecisionInput* input,
+                                                    std::vector<std::string>* view_robot,
+                                                    RoundSummary* summary) {
   std::vector<GroupWork> work;
   for (const MapGroup& group : groups) {
     if (group.grid.empty()) continue;
@@ -81,154 +112,135 @@ RoundResult Decider::Decide(double time_s, const std::vector<MapGroup>& groups) 
       if (it == records_.end()) continue;
       RobotRecord& record = it->second;
       if (!record.pose) continue;
-      RobotView view;
-      view.name = member.robot;
-      view.group = group.name;
-      view.position = member.map_to_group * record.pose->translation();
-      const bool failed = IsFailed(record, time_s);
-      if (failed) {
-        view.state = NavState::kFailure;
-        record.has_order = false;  // its target goes back to the pool
-      } else if (record.report) {
-        view.state = record.report->state;
-        view.drest = record.report->drest;
-        view.mapkno = record.report->mapkno;
-        view.dtrav = record.report->dtrav;
-        if (record.report->has_target) {
-          view.has_target = true;
-          view.target = member.map_to_group * record.report->target;
-        }
-      } else {
-        view.state = NavState::kPause;  // alive but not reporting yet
-      }
-      // An order just sent counts as followed until the status catches up with it.
-      if (!failed && record.has_order &&
-          (!record.report || record.report->target_id != record.order_id) &&
-          time_s - record.order_time_s < options_.order_settle_s) {
-        view.state = NavState::kOperation;
-        view.has_target = true;
-        view.target = member.map_to_group * record.order_point;
-      } else if (!failed && record.has_order && view.has_target) {
-        view.target = member.map_to_group * record.order_point;
-      }
-      if (!failed) ++summary.live_robots_with_maps;
-      w.views.push_back(static_cast<int>(input.robots.size()));
-      input.robots.push_back(view);
-      view_robot.push_back(member.robot);
+      const RobotView view = ViewOf(group, member, &record, time_s);
+      if (view.state != NavState::kFailure) ++summary->live_robots_with_maps;
+      w.views.push_back(static_cast<int>(input->robots.size()));
+      input->robots.push_back(view);
+      view_robot->push_back(member.robot);
     }
     work.push_back(std::move(w));
   }
+  return work;
+}
 
-  // Frontiers and path costs per group.
-  for (GroupWork& w : work) {
-    const MapGroup& group = *w.group;
-    std::vector<Eigen::Vector2d> seeds;
-    for (const int v : w.views) {
-      if (input.robots[v].state != NavState::kFailure) seeds.push_back(input.robots[v].position);
+// Blacklist: targets given up on, and reached targets that stayed frontiers. A first give-up
+// bars the frontier only for the robot that gave up (another robot, coming from elsewhere, may
+// well get there), for blacklist_ttl_s; a second give-up, or a reached target that stayed a
+// frontier, drops it for everyone.
+std::vector<Decider::Blocked> Decider::BlockedPoints(const MapGroup& group, double time_s) const {
+  std::vector<Blocked> blocked;
+  for (const DroppedTarget& d : dropped_) {
+    const GroupMember* member = group.Find(d.robot);
+    if (member == nullptr) continue;
+    const Eigen::Vector2d p = member->map_to_group * d.point;
+    if (d.reached) {
+      if (time_s - d.time_s >= options_.revisit_grace_s) blocked.push_back({p, ""});
+      continue;
     }
-    const OccupancyGrid grid = ClearFootprints(group.grid, seeds, options_.clear_robot_footprint_m);
-    w.cost_map = nav::BuildCostMap(grid, options_.cost_map);
-    const nav::CostMap& cost_map = w.cost_map;
-    std::vector<Frontier> frontiers = FindFrontiers(grid, seeds, options_.frontiers, &cost_map);
-    // Blacklist: targets given up on, and reached targets that stayed frontiers. A first
-    // give-up bars the frontier only for the robot that gave up (another robot, coming from
-    // elsewhere, may well get there), for blacklist_ttl_s; a second give-up, or a reached
-    // target that stayed a frontier, drops it for everyone.
-    struct Blocked {
-      Eigen::Vector2d point;
-      std::string robot;  // empty: for everyone, for good
-    };
-    std::vector<Blocked> blocked;
-    for (const DroppedTarget& d : dropped_) {
-      const GroupMember* member = group.Find(d.robot);
-      if (member == nullptr) continue;
-      const Eigen::Vector2d p = member->map_to_group * d.point;
-      if (d.reached) {
-        if (time_s - d.time_s >= options_.revisit_grace_s) blocked.push_back({p, ""});
-        continue;
-      }
-      int strikes = 0;
-      for (const DroppedTarget& e : dropped_) {
-        const GroupMember* other = group.Find(e.robot);
-        if (e.reached || other == nullptr) continue;
-        if ((other->map_to_group * e.point - p).norm() <= options_.blacklist_radius_m) ++strikes;
-      }
-      if (strikes >= 2) {
-        blocked.push_back({p, ""});
-      } else if (time_s - d.time_s < options_.blacklist_ttl_s) {
-        blocked.push_back({p, d.robot});
-      }
+    int strikes = 0;
+    for (const DroppedTarget& e : dropped_) {
+      const GroupMember* other = group.Find(e.robot);
+      if (e.reached || other == nullptr) continue;
+      if ((other->map_to_group * e.point - p).norm() <= options_.blacklist_radius_m) ++strikes;
     }
-    std::vector<std::vector<std::string>> barred;  // per kept frontier: robots held back
-    std::vector<Frontier> kept;
-    for (Frontier& f : frontiers) {
-      bool permanent = false;
-      std::vector<std::string> robots;
-      for (const Blocked& b : blocked) {
-        if ((f.target - b.point).norm() > options_.blacklist_radius_m) continue;
-        if (b.robot.empty()) permanent = true;
-        robots.push_back(b.robot);
-      }
-      if (permanent) continue;
-      kept.push_back(std::move(f));
-      barred.push_back(std::move(robots));
+    if (strikes >= 2) {
+      blocked.push_back({p, ""});
+    } else if (time_s - d.time_s < options_.blacklist_ttl_s) {
+      blocked.push_back({p, d.robot});
     }
-    frontiers = std::move(kept);
-    w.barred = std::move(barred);
-    w.first_candidate = static_cast<int>(input.candidates.size());
-    for (const Frontier& f : frontiers) {
-      Candidate c;
-      c.group = group.name;
-      c.point = f.target;
-      c.size_m = f.size_m;
-      c.cells.reserve(f.cells.size());
-      for (const Eigen::Vector2i& cell : f.cells) {
-        c.cells.push_back(group.grid.geometry.CellCenter(cell.x(), cell.y()));
-      }
-      input.candidates.push_back(std::move(c));
-    }
-    w.num_candidates = static_cast<int>(frontiers.size());
-    result.frontiers.push_back({group.name, std::move(frontiers)});
-    const CellCounts counts = CountCells(group.grid);
-    result.known_area_m2 += static_cast<double>(counts.free + counts.occupied) *
-                            group.grid.resolution() * group.grid.resolution();
   }
-  result.num_groups = static_cast<int>(work.size());
-  input.cost.assign(input.robots.size(),
-                    std::vector<double>(input.candidates.size(), kUnreachable));
+  return blocked;
+}
+
+// Drops the frontiers blocked for everyone; `barred` gets, per kept frontier, the robots held
+// back from it.
+std::vector<Frontier> Decider::DropBlacklisted(
+    std::vector<Frontier> frontiers, const std::vector<Blocked>& blocked,
+    std::vector<std::vector<std::string>>* barred) const {
+  std::vector<Frontier> kept;
+  for (Frontier& f : frontiers) {
+    bool permanent = false;
+    std::vector<std::string> robots;
+    for (const Blocked& b : blocked) {
+      if ((f.target - b.point).norm() > options_.blacklist_radius_m) continue;
+      if (b.robot.empty()) permanent = true;
+      robots.push_back(b.robot);
+    }
+    if (permanent) continue;
+    kept.push_back(std::move(f));
+    barred->push_back(std::move(robots));
+  }
+  return kept;
+}
+
+void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* input,
+                                RoundResult* result) const {
+  const MapGroup& group = *w->group;
+  std::vector<Eigen::Vector2d> seeds;
+  for (const int v : w->views) {
+    if (input->robots[v].state != NavState::kFailure) seeds.push_back(input->robots[v].position);
+  }
+  const OccupancyGrid grid = ClearFootprints(group.grid, seeds, options_.clear_robot_footprint_m);
+  w->cost_map = nav::BuildCostMap(grid, options_.cost_map);
+  std::vector<Frontier> frontiers =
+      DropBlacklisted(FindFrontiers(grid, seeds, options_.frontiers, &w->cost_map),
+                      BlockedPoints(group, time_s), &w->barred);
+  w->first_candidate = static_cast<int>(input->candidates.size());
+  for (const Frontier& f : frontiers) {
+    Candidate c;
+    c.group = group.name;
+    c.point = f.target;
+    c.size_m = f.size_m;
+    c.cells.reserve(f.cells.size());
+    for (const Eigen::Vector2i& cell : f.cells) {
+      c.cells.push_back(group.grid.geometry.CellCenter(cell.x(), cell.y()));
+    }
+    input->candidates.push_back(std::move(c));
+  }
+  w->num_candidates = static_cast<int>(frontiers.size());
+  result->frontiers.push_back({group.name, std::move(frontiers)});
+  const CellCounts counts = CountCells(group.grid);
+  result->known_area_m2 += static_cast<double>(counts.free + counts.occupied) *
+                           group.grid.resolution() * group.grid.resolution();
+}
+
+std::vector<bool> Decider::FillPathCosts(const std::vector<GroupWork>& work,
+                                         DecisionInput* input) const {
+  input->cost.assign(input->robots.size(),
+                     std::vector<double>(input->candidates.size(), kUnreachable));
   nav::GridPlannerOptions wavefront = options_.planner;
   wavefront.allow_unknown = false;  // frontiers are reached through known space
-  std::vector<bool> held_back(input.candidates.size(), false);
+  std::vector<bool> held_back(input->candidates.size(), false);
   for (const GroupWork& w : work) {
     std::vector<Eigen::Vector2d> targets;
     for (int c = w.first_candidate; c < w.first_candidate + w.num_candidates; ++c) {
-      targets.push_back(input.candidates[c].point);
+      targets.push_back(input->candidates[c].point);
     }
     for (const int v : w.views) {
-      if (input.robots[v].state == NavState::kFailure) continue;
+      const RobotView& robot = input->robots[v];
+      if (robot.state == NavState::kFailure) continue;
       const nav::DistanceField field =
-          nav::ComputeDistanceField(w.cost_map, input.robots[v].position, wavefront, &targets);
+          nav::ComputeDistanceField(w.cost_map, robot.position, wavefront, &targets);
       for (int c = w.first_candidate; c < w.first_candidate + w.num_candidates; ++c) {
-        input.cost[v][c] = field.At(input.candidates[c].point);
+        double& cost = input->cost[v][c];
+        cost = field.At(input->candidates[c].point);
         const std::vector<std::string>& barred = w.barred[c - w.first_candidate];
-        if (std::isfinite(input.cost[v][c]) &&
-            std::find(barred.begin(), barred.end(), input.robots[v].name) != barred.end()) {
+        if (std::isfinite(cost) &&
+            std::find(barred.begin(), barred.end(), robot.name) != barred.end()) {
           held_back[c] = true;  // still to be explored: it holds up the end
-          input.cost[v][c] = kUnreachable;
+          cost = kUnreachable;
         }
       }
     }
   }
-  for (int c = 0; c < static_cast<int>(input.candidates.size()); ++c) {
-    bool reachable = held_back[c];
-    for (size_t v = 0; v < input.robots.size() && !reachable; ++v) {
-      reachable = std::isfinite(input.cost[v][c]);
-    }
-    if (reachable) ++summary.reachable_frontiers;
-  }
-  result.num_frontiers = summary.reachable_frontiers;
+  return held_back;
+}
 
-  const std::vector<Order> orders = decide::Decide(options_.policy, input, options_.decision);
+std::vector<TargetCommand> Decider::ToCommands(double time_s, const std::vector<Order>& orders,
+                                               const DecisionInput& input,
+                                               const std::vector<std::string>& view_robot,
+                                               const std::vector<GroupWork>& work) {
+  std::vector<TargetCommand> commands;
   for (size_t v = 0; v < orders.size(); ++v) {
     const Order& order = orders[v];
     const std::string& robot = view_robot[v];
@@ -262,9 +274,37 @@ RoundResult Decider::Decide(double time_s, const std::vector<MapGroup>& groups) 
         record.has_order = false;
         break;
     }
-    result.commands.push_back(command);
+    commands.push_back(command);
   }
+  return commands;
+}
 
+RoundResult Decider::Decide(double time_s, const std::vector<MapGroup>& groups) {
+  if (start_time_s_ < 0.0) start_time_s_ = time_s;
+  RoundResult result;
+  DecisionInput input;
+  std::vector<std::string> view_robot;  // robot name per view
+  RoundSummary summary;
+  summary.time_s = time_s - start_time_s_;
+  for (const std::string& r : robots_) {
+    if (!IsFailed(records_[r], time_s)) ++summary.live_robots;
+  }
+  std::vector<GroupWork> work = BuildViews(time_s, groups, &input, &view_robot, &summary);
+  // Frontiers and path costs per group.
+  for (GroupWork& w : work) AddGroupFrontiers(time_s, &w, &input, &result);
+  result.num_groups = static_cast<int>(work.size());
+  const std::vector<bool> held_back = FillPathCosts(work, &input);
+  for (int c = 0; c < static_cast<int>(input.candidates.size()); ++c) {
+    bool reachable = held_back[c];
+    for (size_t v = 0; v < input.robots.size() && !reachable; ++v) {
+      reachable = std::isfinite(input.cost[v][c]);
+    }
+    if (reachable) ++summary.reachable_frontiers;
+  }
+  result.num_frontiers = summary.reachable_frontiers;
+
+  const std::vector<Order> orders = decide::Decide(options_.policy, input, options_.decision);
+  result.commands = ToCommands(time_s, orders, input, view_robot, work);
   monitor_.Update(summary);
   result.finished = monitor_.finished();
   result.reason = monitor_.reason();

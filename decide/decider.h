@@ -123,7 +123,31 @@ class Decider {
     double time_s;
     bool reached;
   };
+  struct Blocked {
+    Eigen::Vector2d point;
+    std::string robot;  // empty: for everyone, for good
+  };
+  struct GroupWork;
   bool IsFailed(const RobotRecord& record, double time_s) const;
+  // The stages of a round, in order.
+  RobotView ViewOf(const MapGroup& group, const GroupMember& member, RobotRecord* record,
+                   double time_s) const;
+  std::vector<GroupWork> BuildViews(double time_s, const std::vector<MapGroup>& groups,
+                                    DecisionInput* input, std::vector<std::string>* view_robot,
+                                    RoundSummary* summary);
+  std::vector<Blocked> BlockedPoints(const MapGroup& group, double time_s) const;
+  std::vector<Frontier> DropBlacklisted(std::vector<Frontier> frontiers,
+                                        const std::vector<Blocked>& blocked,
+                                        std::vector<std::vector<std::string>>* barred) const;
+  void AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* input,
+                         RoundResult* result) const;
+  // Path costs of every live robot to its group's candidates; true where a candidate is
+  // held back from some robot that could reach it.
+  std::vector<bool> FillPathCosts(const std::vector<GroupWork>& work, DecisionInput* input) const;
+  std::vector<TargetCommand> ToCommands(double time_s, const std::vector<Order>& orders,
+                                        const DecisionInput& input,
+                                        const std::vector<std::string>& view_robot,
+                                        const std::vector<GroupWork>& work);
 
   std::vector<std::string> robots_;
   DeciderOptions options_;
