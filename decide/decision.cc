@@ -110,27 +110,37 @@ std::vector<int> ServiceOrder(const DecisionInput& input, const std::vector<int>
   return order;
 }
 
-std::vector<Order> DecidePaper(const DecisionInput& in, const DecisionOptions& o) {
-  const int n = static_cast<int>(in.robots.size());
-  const int m = static_cast<int>(in.candidates.size());
-  std::vector<Order> orders(n);
-  const std::vector<int> current = CurrentCandidates(in, o);
-  std::vector<int> owner(m, -1);  // which robot holds each candidate
-  std::vector<bool> separated(n, false);
+namespace {
 
-  // Failure: no orders; whatever it was heading for stays unclaimed (back in the pool).
-  // Pause: the robot sorts itself out; it keeps its target, which nobody else gets.
-  for (int r = 0; r < n; ++r) {
+// Who holds, and who may take, each candidate while the paper policy hands them out.
+struct Claims {
+  Claims(int robots, int candidates)
+      : owner(candidates, -1), separated(robots, false), reserved(candidates, -1) {}
+  std::vector<int> owner;       // which robot holds each candidate
+  std::vector<bool> separated;  // per robot: sent away from the target it was heading for
+  std::vector<int> reserved;    // per candidate: the stopped robot it is kept for
+};
+
+// Failure: no orders; whatever it was heading for stays unclaimed (back in the pool).
+// Pause: the robot sorts itself out; it keeps its target, which nobody else gets.
+void OrderFailedAndPaused(const DecisionInput& in, const std::vector<int>& current,
+                          std::vector<Order>* orders, Claims* claims) {
+  for (int r = 0; r < static_cast<int>(in.robots.size()); ++r) {
     if (in.robots[r].state == NavState::kFailure) {
-      orders[r] = {OrderKind::kNone, -1, Branch::kFailureNoOrders, -1};
+      (*orders)[r] = {OrderKind::kNone, -1, Branch::kFailureNoOrders, -1};
     } else if (in.robots[r].state == NavState::kPause) {
-      orders[r] = {OrderKind::kKeep, current[r], Branch::kPausedSelf, -1};
-      if (current[r] >= 0) owner[current[r]] = r;
+      (*orders)[r] = {OrderKind::kKeep, current[r], Branch::kPausedSelf, -1};
+      if (current[r] >= 0) claims->owner[current[r]] = r;
     }
   }
-  // Separation: of the operating robots heading for one frontier, the one with the least
-  // remaining distance keeps it (a paused holder always does); the others are redirected.
-  for (int c = 0; c < m; ++c) {
+}
+
+// Separation: of the operating robots heading for one frontier, the one with the least
+// remaining distance keeps it (a paused holder always does); the others are redirected.
+void SeparateSharedTargets(const DecisionInput& in, const std::vector<int>& current,
+                           Claims* claims) {
+  const int n = static_cast<int>(in.robots.size());
+  for (int c = 0; c < static_cast<int>(in.candidates.size()); ++c) {
     std::vector<int> heading;
     for (int r = 0; r < n; ++r) {
       if (in.robots[r].state == NavState::kOperation && current[r] == c) heading.push_back(r);
@@ -142,79 +152,102 @@ std::vector<Order> DecidePaper(const DecisionInput& in, const DecisionOptions& o
       return in.robots[a].name < in.robots[b].name;
     });
     size_t first_separated = 0;
-    if (owner[c] < 0) {
-      owner[c] = heading.front();
+    if (claims->owner[c] < 0) {
+      claims->owner[c] = heading.front();
       first_separated = 1;
     }
-    for (size_t i = first_separated; i < heading.size(); ++i) separated[heading[i]] = true;
+    for (size_t i = first_separated; i < heading.size(); ++i) claims->separated[heading[i]] = true;
   }
+}
 
+// Takeover: a stopped robot's nearest frontier, held by an operating robot that is further
+// from it by the margin, is reserved for the stopped robot; the holder is separated.
+void ReserveForStopped(const DecisionInput& in, const DecisionOptions& o,
+                       const std::vector<int>& stopped, Claims* claims) {
+  for (const int r : ServiceOrder(in, stopped)) {
+    const int nearest = ArgMin(
+        in, r, [&](int c) { return in.cost[r][c]; },
+        [&](int c) { return claims->reserved[c] < 0; });
+    if (nearest < 0) continue;
+    const int holder = claims->owner[nearest];
+    if (holder < 0 || in.robots[holder].state != NavState::kOperation) continue;
+    if (in.cost[r][nearest] + o.takeover_margin_m >= in.robots[holder].drest) continue;
+    claims->owner[nearest] = -1;
+    claims->separated[holder] = true;
+    claims->reserved[nearest] = r;
+  }
+}
+
+// A stopped robot decides for itself: the nearest free frontier, as if it were alone.
+Order OrderStopped(const DecisionInput& in, int r, int rank, Claims* claims) {
+  const auto unclaimed = [&](int c) {
+    return claims->owner[c] < 0 && (claims->reserved[c] < 0 || claims->reserved[c] == r);
+  };
+  Order out;
+  out.service_rank = rank;
+  const int best = ArgMin(
+      in, r, [&](int c) { return in.cost[r][c]; }, unclaimed);
+  if (best < 0) {
+    out.kind = OrderKind::kIdle;
+    out.branch = Branch::kNoFrontier;
+  } else {
+    out = {OrderKind::kAssign, best,
+           claims->reserved[best] == r ? Branch::kTakenOver : Branch::kStoppedSelf, rank};
+    claims->owner[best] = r;
+  }
+  return out;
+}
+
+// An operating robot gets the best-scoring free frontier unless it still holds its target;
+// then it keeps that one unless another is clearly better.
+Order OrderOperating(const DecisionInput& in, const DecisionOptions& o, int r, int rank,
+                     int current, Claims* claims) {
+  const auto unclaimed = [&](int c) {
+    return claims->owner[c] < 0 && (claims->reserved[c] < 0 || claims->reserved[c] == r);
+  };
+  const int best = ArgMin(
+      in, r, [&](int c) { return Score(in, o, r, c); }, unclaimed);
+  const bool holds_current = current >= 0 && claims->owner[current] == r;
+  if (!holds_current) {
+    const bool separated = claims->separated[r];
+    if (best < 0) {
+      return {OrderKind::kIdle, -1, separated ? Branch::kSeparated : Branch::kNoFrontier, rank};
+    }
+    claims->owner[best] = r;
+    return {OrderKind::kAssign, best, separated ? Branch::kSeparated : Branch::kNewTarget, rank};
+  }
+  const double current_score =
+      std::isfinite(in.cost[r][current]) ? Score(in, o, r, current) : kUnreachable;
+  if (best >= 0 && ClearlyBetter(Score(in, o, r, best), current_score, o)) {
+    claims->owner[current] = -1;  // back in the pool for the robots served after it
+    claims->owner[best] = r;
+    return {OrderKind::kAssign, best, Branch::kReplacedBetter, rank};
+  }
+  return {OrderKind::kKeep, current, Branch::kKeepCurrent, rank};
+}
+
+}  // namespace
+
+std::vector<Order> DecidePaper(const DecisionInput& in, const DecisionOptions& o) {
+  const int n = static_cast<int>(in.robots.size());
+  std::vector<Order> orders(n);
+  const std::vector<int> current = CurrentCandidates(in, o);
+  Claims claims(n, static_cast<int>(in.candidates.size()));
+  OrderFailedAndPaused(in, current, &orders, &claims);
+  SeparateSharedTargets(in, current, &claims);
   std::vector<int> pending, stopped;
   for (int r = 0; r < n; ++r) {
     const NavState s = in.robots[r].state;
     if (s == NavState::kOperation || s == NavState::kStopped) pending.push_back(r);
     if (s == NavState::kStopped) stopped.push_back(r);
   }
-  // Takeover: a stopped robot's nearest frontier, held by an operating robot that is further
-  // from it by the margin, is reserved for the stopped robot; the holder is separated.
-  std::vector<int> reserved(m, -1);
-  for (const int r : ServiceOrder(in, stopped)) {
-    const int nearest = ArgMin(
-        in, r, [&](int c) { return in.cost[r][c]; }, [&](int c) { return reserved[c] < 0; });
-    if (nearest < 0) continue;
-    const int holder = owner[nearest];
-    if (holder < 0 || in.robots[holder].state != NavState::kOperation) continue;
-    if (in.cost[r][nearest] + o.takeover_margin_m >= in.robots[holder].drest) continue;
-    owner[nearest] = -1;
-    separated[holder] = true;
-    reserved[nearest] = r;
-  }
+  ReserveForStopped(in, o, stopped, &claims);
   const std::vector<int> order = ServiceOrder(in, pending);
   for (int rank = 0; rank < static_cast<int>(order.size()); ++rank) {
     const int r = order[rank];
-    const auto unclaimed = [&](int c) {
-      return owner[c] < 0 && (reserved[c] < 0 || reserved[c] == r);
-    };
-    Order& out = orders[r];
-    out.service_rank = rank;
-    if (in.robots[r].state == NavState::kStopped) {
-      // Decides for itself: the nearest free frontier, as if it were alone.
-      const int best = ArgMin(
-          in, r, [&](int c) { return in.cost[r][c]; }, unclaimed);
-      if (best < 0) {
-        out.kind = OrderKind::kIdle;
-        out.branch = Branch::kNoFrontier;
-      } else {
-        out = {OrderKind::kAssign, best,
-               reserved[best] == r ? Branch::kTakenOver : Branch::kStoppedSelf, rank};
-        owner[best] = r;
-      }
-      continue;
-    }
-    const bool holds_current = current[r] >= 0 && owner[current[r]] == r;
-    if (!holds_current) {
-      const int best = ArgMin(
-          in, r, [&](int c) { return Score(in, o, r, c); }, unclaimed);
-      const Branch why = separated[r] ? Branch::kSeparated : Branch::kNewTarget;
-      if (best < 0) {
-        out = {OrderKind::kIdle, -1, separated[r] ? Branch::kSeparated : Branch::kNoFrontier, rank};
-      } else {
-        out = {OrderKind::kAssign, best, why, rank};
-        owner[best] = r;
-      }
-      continue;
-    }
-    const int best = ArgMin(
-        in, r, [&](int c) { return Score(in, o, r, c); }, unclaimed);
-    const double current_score =
-        std::isfinite(in.cost[r][current[r]]) ? Score(in, o, r, current[r]) : kUnreachable;
-    if (best >= 0 && ClearlyBetter(Score(in, o, r, best), current_score, o)) {
-      owner[current[r]] = -1;  // back in the pool for the robots served after it
-      owner[best] = r;
-      out = {OrderKind::kAssign, best, Branch::kReplacedBetter, rank};
-    } else {
-      out = {OrderKind::kKeep, current[r], Branch::kKeepCurrent, rank};
-    }
+    orders[r] = in.robots[r].state == NavState::kStopped
+                    ? OrderStopped(in, r, rank, &claims)
+                    : OrderOperating(in, o, r, rank, current[r], &claims);
   }
   return orders;
 }
