@@ -168,73 +168,73 @@ double Navigator::RemainingPathLength() const {
   return length;
 }
 
-NavOutput Navigator::Step(double time_s) {
-  NavOutput out;
-  const auto fill_status = [&](NavState state, const std::string& detail) {
-    out.status.state = state;
-    out.status.detail = detail;
-    out.status.mapkno = mapkno_;
-    out.status.dtrav = dtrav_;
-    out.status.has_target = target_.has_value();
-    out.status.target_id = last_target_id_;
-    out.status.target = last_target_point_;
-    out.status.outcome = outcome_;
-    out.status.drest =
-        target_ ? (path_.empty() && pose_ ? (target_->point - pose_->translation()).norm()
-                                          : RemainingPathLength())
-                : 0.0;
-  };
+void Navigator::FillStatus(NavState state, const std::string& detail, NavStatus* status) const {
+  status->state = state;
+  status->detail = detail;
+  status->mapkno = mapkno_;
+  status->dtrav = dtrav_;
+  status->has_target = target_.has_value();
+  status->target_id = last_target_id_;
+  status->target = last_target_point_;
+  status->outcome = outcome_;
+  status->drest = target_ ? (path_.empty() && pose_ ? (target_->point - pose_->translation()).norm()
+                                                    : RemainingPathLength())
+                          : 0.0;
+}
 
+bool Navigator::InputsMissing(double time_s, NavStatus* status) const {
   const bool had_inputs = pose_.has_value() && has_scan_;
   if (!had_inputs || !has_map_) {
-    fill_status(NavState::kPause, !pose_       ? "waiting for pose"
-                                  : !has_scan_ ? "waiting for scan"
-                                               : "waiting for map");
-    return out;
+    FillStatus(NavState::kPause,
+               !pose_       ? "waiting for pose"
+               : !has_scan_ ? "waiting for scan"
+                            : "waiting for map",
+               status);
+    return true;
   }
   if (time_s - last_pose_time_s_ > options_.input_timeout_s ||
       time_s - last_scan_time_s_ > options_.input_timeout_s) {
-    fill_status(NavState::kFailure, time_s - last_pose_time_s_ > options_.input_timeout_s
-                                        ? "pose timeout"
-                                        : "scan timeout");
-    return out;
+    FillStatus(
+        NavState::kFailure,
+        time_s - last_pose_time_s_ > options_.input_timeout_s ? "pose timeout" : "scan timeout",
+        status);
+    return true;
   }
-  if (!target_) {
-    fill_status(NavState::kStopped,
-                outcome_ == TargetOutcome::kNone
-                    ? "no target"
-                    : std::string(TargetOutcomeName(outcome_)) +
-                          (outcome_detail_.empty() || outcome_detail_ == TargetOutcomeName(outcome_)
-                               ? ""
-                               : ": " + outcome_detail_));
-    return out;
-  }
+  return false;
+}
 
+std::string Navigator::OutcomeDetail() const {
+  if (outcome_ == TargetOutcome::kNone) return "no target";
+  return std::string(TargetOutcomeName(outcome_)) +
+         (outcome_detail_.empty() || outcome_detail_ == TargetOutcomeName(outcome_)
+              ? ""
+              : ": " + outcome_detail_);
+}
+
+void Navigator::StepAtTarget(double time_s, NavOutput* out) {
   const Eigen::Vector2d position = pose_->translation();
-  if ((target_->point - position).norm() <= options_.goal_tolerance_m) {
-    if (!look_around_ && ReachedWithoutMoving()) {
-      look_around_ = LookAround{
-          pose_->angle(), 0.0,
-          time_s + 3.0 * options_.look_around_rad / std::max(options_.look_around_speed, 0.1)};
-      last_look_around_position_ = position;
-    }
-    if (look_around_) {
-      look_around_->turned_rad +=
-          std::abs(NormalizeAngle(pose_->angle() - look_around_->last_heading));
-      look_around_->last_heading = pose_->angle();
-      if (look_around_->turned_rad < options_.look_around_rad &&
-          time_s < look_around_->deadline_s) {
-        out.command.angular = options_.look_around_speed;
-        fill_status(NavState::kOperation, "looking around");
-        return out;
-      }
-    }
-    FinishTarget(TargetOutcome::kReached, "reached");
-    fill_status(NavState::kStopped, "reached");
-    return out;
+  if (!look_around_ && ReachedWithoutMoving()) {
+    look_around_ = LookAround{
+        pose_->angle(), 0.0,
+        time_s + 3.0 * options_.look_around_rad / std::max(options_.look_around_speed, 0.1)};
+    last_look_around_position_ = position;
   }
+  if (look_around_) {
+    look_around_->turned_rad +=
+        std::abs(NormalizeAngle(pose_->angle() - look_around_->last_heading));
+    look_around_->last_heading = pose_->angle();
+    if (look_around_->turned_rad < options_.look_around_rad && time_s < look_around_->deadline_s) {
+      out->command.angular = options_.look_around_speed;
+      FillStatus(NavState::kOperation, "looking around", &out->status);
+      return;
+    }
+  }
+  FinishTarget(TargetOutcome::kReached, "reached");
+  FillStatus(NavState::kStopped, "reached", &out->status);
+}
 
-  // Replan on schedule, on a new map that the path no longer fits, and after a failure.
+// Replan on schedule, on a new map that the path no longer fits, and after a failure.
+void Navigator::ReplanWhenDue(double time_s) {
   bool path_invalid = path_.empty();
   if (!path_invalid && map_changed_) {
     for (size_t i = 1; i < path_.size() && !path_invalid; ++i) {
@@ -258,50 +258,73 @@ NavOutput Navigator::Step(double time_s) {
   } else if ((path_invalid && plan_failures_ == 0) || due) {
     Replan(time_s, false);  // after a failure, retry only on schedule
   }
-  if (plan_failures_ >= options_.max_plan_failures) {
-    FinishTarget(TargetOutcome::kGaveUp, "no path");
-    fill_status(NavState::kStopped, "gave_up: no path");
-    return out;
-  }
-  if (path_.empty()) {
-    fill_status(NavState::kPause, "planning failed, retrying");
-    return out;
-  }
+}
 
-  // Give up when no progress is made.
+bool Navigator::NoProgress(double time_s) {
   const double drest = RemainingPathLength();
   if (drest < best_drest_ - options_.progress_step_m) {
     best_drest_ = drest;
     last_progress_time_s_ = time_s;
   }
-  if (time_s - last_progress_time_s_ > options_.progress_timeout_s) {
-    FinishTarget(TargetOutcome::kGaveUp, "no progress");
-    fill_status(NavState::kStopped, "gave_up: no progress");
-    return out;
-  }
+  return time_s - last_progress_time_s_ > options_.progress_timeout_s;
+}
 
-  if (time_s < backup_until_s_) {
-    // Back up while the cells behind are free in the map; then plan round what blocked us.
-    const Eigen::Vector2d behind =
-        *pose_ * Eigen::Vector2d(-(options_.cost_map.robot_radius_m * 0.5 + 0.1), 0.0);
-    const Eigen::Vector2i cell = cost_map_.geometry.CellOf(behind);
-    if (cost_map_.IsTraversable(cell.x(), cell.y())) {
-      out.command.linear = -options_.backup_speed;
-      fill_status(NavState::kPause, "backing up");
-      return out;
-    }
-    backup_until_s_ = -1.0;
+// Back up while the cells behind are free in the map; then plan round what blocked us.
+bool Navigator::BackingUp(double time_s, NavOutput* out) {
+  if (time_s >= backup_until_s_) return false;
+  const Eigen::Vector2d behind =
+      *pose_ * Eigen::Vector2d(-(options_.cost_map.robot_radius_m * 0.5 + 0.1), 0.0);
+  const Eigen::Vector2i cell = cost_map_.geometry.CellOf(behind);
+  if (cost_map_.IsTraversable(cell.x(), cell.y())) {
+    out->command.linear = -options_.backup_speed;
+    FillStatus(NavState::kPause, "backing up", &out->status);
+    return true;
   }
+  backup_until_s_ = -1.0;
+  return false;
+}
+
+void Navigator::FollowPath(double time_s, NavOutput* out) {
   const ControllerResult control = controller_.Compute(*pose_, path_, scan_points_);
-  out.command = control.command;
+  out->command = control.command;
   if (control.blocked) {
     if (blocked_since_s_ < 0.0) blocked_since_s_ = time_s;
-    fill_status(NavState::kPause, "blocked");
+    FillStatus(NavState::kPause, "blocked", &out->status);
   } else {
     blocked_since_s_ = -1.0;
     blocked_replans_ = 0;
-    fill_status(NavState::kOperation, "following");
+    FillStatus(NavState::kOperation, "following", &out->status);
   }
+}
+
+NavOutput Navigator::Step(double time_s) {
+  NavOutput out;
+  if (InputsMissing(time_s, &out.status)) return out;
+  if (!target_) {
+    FillStatus(NavState::kStopped, OutcomeDetail(), &out.status);
+    return out;
+  }
+  if ((target_->point - pose_->translation()).norm() <= options_.goal_tolerance_m) {
+    StepAtTarget(time_s, &out);
+    return out;
+  }
+  ReplanWhenDue(time_s);
+  if (plan_failures_ >= options_.max_plan_failures) {
+    FinishTarget(TargetOutcome::kGaveUp, "no path");
+    FillStatus(NavState::kStopped, "gave_up: no path", &out.status);
+    return out;
+  }
+  if (path_.empty()) {
+    FillStatus(NavState::kPause, "planning failed, retrying", &out.status);
+    return out;
+  }
+  // Give up when no progress is made.
+  if (NoProgress(time_s)) {
+    FinishTarget(TargetOutcome::kGaveUp, "no progress");
+    FillStatus(NavState::kStopped, "gave_up: no progress", &out.status);
+    return out;
+  }
+  if (!BackingUp(time_s, &out)) FollowPath(time_s, &out);
   return out;
 }
 

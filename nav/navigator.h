@@ -119,6 +119,15 @@ class Navigator {
   bool Replan(double time_s, bool with_scan_obstacles);
   double RemainingPathLength() const;
   void FinishTarget(TargetOutcome outcome, const std::string& detail);
+  // The stages of Step, in order.
+  void FillStatus(NavState state, const std::string& detail, NavStatus* status) const;
+  bool InputsMissing(double time_s, NavStatus* status) const;  // fills status when true
+  std::string OutcomeDetail() const;                           // the status detail without a target
+  void StepAtTarget(double time_s, NavOutput* out);
+  void ReplanWhenDue(double time_s);
+  bool NoProgress(double time_s);
+  bool BackingUp(double time_s, NavOutput* out);
+  void FollowPath(double time_s, NavOutput* out);
 
   NavigatorOptions options_;
   LocalController controller_;
