@@ -14,6 +14,63 @@ Eigen::Vector3d ArcPose(double v, double w, double t) {
   return Eigen::Vector3d(v / w * std::sin(theta), v / w * (1.0 - std::cos(theta)), theta);
 }
 
+// Angular speed that turns the robot on the spot towards a heading error, fast enough to move.
+double TurnOnSpot(const LocalControllerOptions& options, double error) {
+  double w = std::clamp(options.heading_gain * error, -options.max_angular, options.max_angular);
+  if (std::abs(w) < 0.3 && std::abs(error) > 0.05) w = std::copysign(0.3, error);
+  return w;
+}
+
+// What the arcs are scored against: the carrot (robot frame) and the near scan points.
+struct ArcGoal {
+  Eigen::Vector2d carrot;
+  double carrot_distance;
+  std::vector<Eigen::Vector2d> near;  // scan points within obstacle_range_m
+  double clearance_now;               // distance to the nearest of them
+};
+
+// The best forward arc that keeps `safety` (or does not come closer than now), goes no
+// faster than `cap` and turns by at most `max_turn` until it is scored, into `command`;
+// false when there is none (command untouched).
+bool BestForwardArc(const LocalController& controller, const ArcGoal& goal, double safety,
+                    double cap, double max_turn, VelocityCommand* command) {
+  const LocalControllerOptions& o = controller.options();
+  const double min_clearance = std::min(o.robot_radius_m + safety, goal.clearance_now - 1e-6);
+  double best_score = -std::numeric_limits<double>::infinity();
+  bool any_forward = false;
+  for (int iv = 1; iv <= o.linear_samples; ++iv) {
+    const double v = cap * iv / o.linear_samples;
+    for (int iw = 0; iw < o.angular_samples; ++iw) {
+      const double w = -o.max_angular + 2.0 * o.max_angular * iw / (o.angular_samples - 1);
+      const double clearance = controller.ArcClearance(v, w, goal.near);
+      if (clearance < min_clearance) continue;
+      // Score the arc at the time it covers the carrot distance (or the horizon).
+      const double t = std::min(o.horizon_s, goal.carrot_distance / std::max(v, 1e-3));
+      if (std::abs(w) * t > max_turn) continue;
+      const Eigen::Vector3d end = ArcPose(v, w, t);
+      const Eigen::Vector2d to_carrot = goal.carrot - end.head<2>();
+      const double heading_diff =
+          to_carrot.norm() < 1e-3
+              ? 0.0
+              : std::abs(NormalizeAngle(std::atan2(to_carrot.y(), to_carrot.x()) - end.z()));
+      const double progress = goal.carrot_distance - to_carrot.norm();
+      // Circling on the spot with a little forward speed is not a way forward.
+      if (progress < o.min_progress_share * v * t) continue;
+      any_forward = true;
+      const double score = o.heading_weight * (1.0 - heading_diff / M_PI) +
+                           o.progress_weight * progress +
+                           o.clearance_weight * std::min(clearance - min_clearance, 0.5) / 0.5 +
+                           o.velocity_weight * v / std::max(o.max_linear, 1e-6);
+      if (score > best_score) {
+        best_score = score;
+        command->linear = v;
+        command->angular = w;
+      }
+    }
+  }
+  return any_forward;
+}
+
 }  // namespace
 
 LocalController::LocalController(const LocalControllerOptions& options) : options_(options) {
@@ -75,32 +132,27 @@ ControllerResult LocalController::Compute(
     const std::vector<Eigen::Vector2d>& scan_points_robot) const {
   ControllerResult result;
   if (path.empty()) return result;
+  ArcGoal goal;
   const Eigen::Vector2d carrot_map = Carrot(path, pose.translation(), options_.lookahead_m);
-  const Eigen::Vector2d carrot = pose.inverse() * carrot_map;  // robot frame
+  goal.carrot = pose.inverse() * carrot_map;  // robot frame
   const double goal_distance = (path.back() - pose.translation()).norm();
-  const double heading_error = std::atan2(carrot.y(), carrot.x());
+  const double heading_error = std::atan2(goal.carrot.y(), goal.carrot.x());
   result.carrot_heading_rad = heading_error;
 
   // Only near points matter; this also bounds the cost of the arc checks.
-  std::vector<Eigen::Vector2d> near;
-  near.reserve(scan_points_robot.size());
+  goal.near.reserve(scan_points_robot.size());
   const double range_sq = options_.obstacle_range_m * options_.obstacle_range_m;
   for (const Eigen::Vector2d& p : scan_points_robot) {
-    if (p.squaredNorm() <= range_sq) near.push_back(p);
+    if (p.squaredNorm() <= range_sq) goal.near.push_back(p);
   }
   // Already closer than the margin (squeezed past clutter, or another robot came close): any
   // arc that never gets closer than now is allowed, so that the robot can get away.
-  double clearance_now = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector2d& p : near) clearance_now = std::min(clearance_now, p.norm());
+  goal.clearance_now = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : goal.near)
+    goal.clearance_now = std::min(goal.clearance_now, p.norm());
 
-  const auto turn_on_spot = [&](double error) {
-    double w =
-        std::clamp(options_.heading_gain * error, -options_.max_angular, options_.max_angular);
-    if (std::abs(w) < 0.3 && std::abs(error) > 0.05) w = std::copysign(0.3, error);
-    return w;
-  };
   if (std::abs(heading_error) > options_.rotate_in_place_rad) {
-    result.command.angular = turn_on_spot(heading_error);
+    result.command.angular = TurnOnSpot(options_, heading_error);
     return result;
   }
 
@@ -108,54 +160,14 @@ ControllerResult LocalController::Compute(
   const double speed_cap =
       std::min(options_.max_linear,
                std::sqrt(2.0 * options_.max_linear_accel * std::max(0.0, goal_distance)) + 0.05);
-  const double carrot_distance = carrot.norm();
-  // The best forward arc that keeps `safety` (or does not come closer than now), goes no
-  // faster than `cap` and turns by at most `max_turn` until it is scored; false when there is
-  // none.
-  const auto best_arc = [&](double safety, double cap, double max_turn) {
-    const double min_clearance = std::min(options_.robot_radius_m + safety, clearance_now - 1e-6);
-    double best_score = -std::numeric_limits<double>::infinity();
-    bool any_forward = false;
-    for (int iv = 1; iv <= options_.linear_samples; ++iv) {
-      const double v = cap * iv / options_.linear_samples;
-      for (int iw = 0; iw < options_.angular_samples; ++iw) {
-        const double w = -options_.max_angular +
-                         2.0 * options_.max_angular * iw / (options_.angular_samples - 1);
-        const double clearance = ArcClearance(v, w, near);
-        if (clearance < min_clearance) continue;
-        // Score the arc at the time it covers the carrot distance (or the horizon).
-        const double t = std::min(options_.horizon_s, carrot_distance / std::max(v, 1e-3));
-        if (std::abs(w) * t > max_turn) continue;
-        const Eigen::Vector3d end = ArcPose(v, w, t);
-        const Eigen::Vector2d to_carrot = carrot - end.head<2>();
-        const double heading_diff =
-            to_carrot.norm() < 1e-3
-                ? 0.0
-                : std::abs(NormalizeAngle(std::atan2(to_carrot.y(), to_carrot.x()) - end.z()));
-        const double progress = carrot_distance - to_carrot.norm();
-        // Circling on the spot with a little forward speed is not a way forward.
-        if (progress < options_.min_progress_share * v * t) continue;
-        any_forward = true;
-        const double score =
-            options_.heading_weight * (1.0 - heading_diff / M_PI) +
-            options_.progress_weight * progress +
-            options_.clearance_weight * std::min(clearance - min_clearance, 0.5) / 0.5 +
-            options_.velocity_weight * v / std::max(options_.max_linear, 1e-6);
-        if (score > best_score) {
-          best_score = score;
-          result.command.linear = v;
-          result.command.angular = w;
-        }
-      }
-    }
-    return any_forward;
-  };
-  bool any_forward =
-      best_arc(options_.safety_m, speed_cap, std::numeric_limits<double>::infinity());
+  goal.carrot_distance = goal.carrot.norm();
+  bool any_forward = BestForwardArc(*this, goal, options_.safety_m, speed_cap,
+                                    std::numeric_limits<double>::infinity(), &result.command);
   if (!any_forward && options_.squeeze_safety_m < options_.safety_m) {
     // Slowly and nearly straight: at a crawl, tight circles would pass for progress.
-    any_forward = best_arc(options_.squeeze_safety_m, std::min(speed_cap, options_.squeeze_linear),
-                           options_.squeeze_turn_rad);
+    any_forward = BestForwardArc(*this, goal, options_.squeeze_safety_m,
+                                 std::min(speed_cap, options_.squeeze_linear),
+                                 options_.squeeze_turn_rad, &result.command);
     result.squeezing = any_forward;
   }
   if (!any_forward) {
@@ -163,7 +175,8 @@ ControllerResult LocalController::Compute(
     // (re)plan may find the way free.
     result.blocked = true;
     result.command.linear = 0.0;
-    result.command.angular = std::abs(heading_error) > 0.1 ? turn_on_spot(heading_error) : 0.0;
+    result.command.angular =
+        std::abs(heading_error) > 0.1 ? TurnOnSpot(options_, heading_error) : 0.0;
   }
   return result;
 }
