@@ -1,6 +1,5 @@
 # mrslam_datasets: real laser logs (CARMEN), odometry with drift for them, and the offline
 # SLAM run on them that `mrslam slam` and `mrslam-bench-slam --logs` share. No LCM here.
-find_package(ZLIB REQUIRED)
 add_library(mrslam_datasets
   carmen_log.cc
   drifting_odometry.cc

@@ -8,6 +8,7 @@ add_library(mrslam_merge
   feature_matcher.cc
   grid_fusion.cc
   map_matcher.cc
+  merger_checkpoint.cc
   multi_map_merger.cc
   online_merger.cc
   paper_matcher.cc
@@ -16,7 +17,9 @@ add_library(mrslam_merge
   structural_walls.cc
   transform_hysteresis.cc)
 target_include_directories(mrslam_merge PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(mrslam_merge PUBLIC mrslam::common Eigen3::Eigen PRIVATE ${OpenCV_LIBS})
+# zlib: the merger checkpoint's CRC-32; nlohmann-json: its CBOR body.
+target_link_libraries(mrslam_merge PUBLIC mrslam::common Eigen3::Eigen
+  PRIVATE ${OpenCV_LIBS} ZLIB::ZLIB nlohmann_json::nlohmann_json)
 add_library(mrslam::merge ALIAS mrslam_merge)
 # The descriptor similarity is a popcount per 64 bits: use the instruction where there is one.
 include(CheckCXXCompilerFlag)

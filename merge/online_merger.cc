@@ -57,6 +57,49 @@ bool OnlineMerger::Due(int64_t utime) const {
          utime - last_step_utime_ >= static_cast<int64_t>(options_.period_s * 1e6);
 }
 
+MergerCheckpoint OnlineMerger::Checkpoint(int64_t utime) const {
+  MergerCheckpoint c;
+  c.utime = utime;
+  c.last_step_utime = last_step_utime_;
+  c.robots = robots_;
+  for (const auto& [robot, grid] : maps_) c.maps.push_back({robot, grid, changed_.at(robot)});
+  for (const auto& [names, pair] : pairs_) {
+    c.pairs.push_back({names.first, names.second, pair.hysteresis.state(), pair.failed_checks,
+                       pair.accepted_utime});
+  }
+  c.robot_accepted_utime = robot_accepted_utime_;
+  return c;
+}
+
+int OnlineMerger::Restore(const MergerCheckpoint& c) {
+  maps_.clear();
+  changed_.clear();
+  pairs_.clear();
+  robot_accepted_utime_.clear();
+  // A robot no longer in the team is left out; pairs name groups too, so they are kept.
+  const auto in_team = [this](const std::string& robot) {
+    return std::find(robots_.begin(), robots_.end(), robot) != robots_.end();
+  };
+  for (const RobotMapCheckpoint& map : c.maps) {
+    if (!in_team(map.robot)) continue;
+    maps_[map.robot] = map.grid;
+    changed_[map.robot] = true;
+  }
+  for (const PairCheckpoint& p : c.pairs) {
+    PairState& pair =
+        pairs_.emplace(std::make_pair(p.first, p.second), PairState(options_.hysteresis))
+            .first->second;
+    pair.hysteresis.Restore(p.hysteresis);
+    pair.failed_checks = p.failed_checks;
+    pair.accepted_utime = p.accepted_utime;
+  }
+  for (const auto& [robot, utime] : c.robot_accepted_utime) {
+    if (in_team(robot)) robot_accepted_utime_[robot] = utime;
+  }
+  last_step_utime_ = c.last_step_utime;
+  return static_cast<int>(maps_.size());
+}
+
 OnlineMergeOutput OnlineMerger::Step(int64_t utime) {
   last_step_utime_ = utime;
   for (auto& kv : changed_) kv.second = false;

@@ -9,6 +9,7 @@
 
 #include "common/occupancy_grid.h"
 #include "common/rigid2.h"
+#include "merge/merger_checkpoint.h"
 #include "merge/multi_map_merger.h"
 #include "merge/paper_matcher.h"
 #include "merge/transform_hysteresis.h"
@@ -93,6 +94,13 @@ class OnlineMerger {
   OnlineMergeOutput Step(int64_t utime);
 
   const std::vector<std::string>& robots() const { return robots_; }
+
+  // Everything Step depends on, to continue after a restart.
+  MergerCheckpoint Checkpoint(int64_t utime) const;
+  // Continues from a checkpoint: its maps (of robots in this merger's team) all count as
+  // changed, so that the next due Step publishes the global map again, under the held
+  // transforms. Returns the number of maps restored.
+  int Restore(const MergerCheckpoint& checkpoint);
 
  private:
   std::vector<std::string> robots_;

@@ -69,5 +69,21 @@ void TransformHysteresis::Revoke() {
   ++revocations_;
 }
 
+HysteresisState TransformHysteresis::state() const {
+  return {has_transform_, held_,       held_score_,       changes_,
+          revocations_,   challenger_, challenger_score_, challenger_count_};
+}
+
+void TransformHysteresis::Restore(const HysteresisState& state) {
+  has_transform_ = state.has_transform;
+  held_ = state.held;
+  held_score_ = state.held_score;
+  changes_ = state.changes;
+  revocations_ = state.revocations;
+  challenger_ = state.challenger;
+  challenger_score_ = state.challenger_score;
+  challenger_count_ = state.challenger_count;
+}
+
 }  // namespace merge
 }  // namespace mrslam

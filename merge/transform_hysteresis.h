@@ -20,6 +20,18 @@ struct TransformHysteresisOptions {
 
 // Keeps an accepted transform stable: m-explore's maps jump whenever a new estimate comes
 // in; this holds the current one until a consistently better one has been seen.
+// What a TransformHysteresis remembers, as plain data for a checkpoint.
+struct HysteresisState {
+  bool has_transform = false;
+  Rigid2 held;
+  double held_score = 0.0;
+  int changes = 0;
+  int revocations = 0;
+  Rigid2 challenger;
+  double challenger_score = 0.0;
+  int challenger_count = 0;
+};
+
 class TransformHysteresis {
  public:
   explicit TransformHysteresis(const TransformHysteresisOptions& options = {});
@@ -40,6 +52,10 @@ class TransformHysteresis {
   double score() const { return held_score_; }
   int changes() const { return changes_; }
   int revocations() const { return revocations_; }
+
+  HysteresisState state() const;
+  // Continues from a state taken by state(), under this object's options.
+  void Restore(const HysteresisState& state);
 
  private:
   bool Same(const Rigid2& a, const Rigid2& b) const;

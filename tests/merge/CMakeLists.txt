@@ -8,12 +8,13 @@ mrslam_add_catch_test(merge_tests merge
     structural_walls_test.cc
     feature_matcher_test.cc
     grid_fusion_test.cc
+    merger_checkpoint_test.cc
     multi_map_merger_test.cc
     online_merger_test.cc
     transform_hysteresis_test.cc
     merge_command_test.cc
   LIBS mrslam::merge mrslam::merge_cli mrslam::common ${OpenCV_LIBS}
-    nlohmann_json::nlohmann_json)
+    nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_include_directories(merge_tests PRIVATE ${CMAKE_SOURCE_DIR})
 # The command tests run the standalone tool.
 add_dependencies(merge_tests mrslam-merge-tool)

@@ -61,6 +61,51 @@ TEST_CASE("online merger runs on its schedule and places every robot in the glob
   }
 }
 
+TEST_CASE("online merger restored from a checkpoint places every robot as before") {
+  if (testing::TestMapsMissing()) return;
+  const ThreeMaps three = MakeThreeMaps();
+  OnlineMergerOptions options;
+  OnlineMerger merger({"R1", "R2", "R3"}, options);
+  for (const NamedGrid& m : three.maps) merger.SetMap(m.name, m.grid);
+  merger.Step(1000000);
+  merger.Step(2000000);
+  const OnlineMergeOutput before = merger.Step(3000000);
+  REQUIRE(before.global_group == "R1_R3_R2");
+
+  // A restarted merger that never hears R2 again (its robot died) still merges its map.
+  OnlineMerger restarted({"R1", "R2", "R3"}, options);
+  const MergerCheckpoint checkpoint =
+      DecodeMergerCheckpoint(EncodeMergerCheckpoint(merger.Checkpoint(3000000)), "test");
+  CHECK(restarted.Restore(checkpoint) == 3);
+  restarted.SetMap("R1", three.maps[0].grid);
+  CHECK_FALSE(restarted.Due(4000000));  // the schedule goes on from the last step
+  REQUIRE(restarted.Due(5000000));
+  const OnlineMergeOutput after = restarted.Step(5000000);
+  CHECK(after.global_group == "R1_R3_R2");
+  REQUIRE(after.placements.size() == before.placements.size());
+  for (size_t i = 0; i < after.placements.size(); ++i) {
+    INFO(after.placements[i].robot);
+    CHECK(after.placements[i].valid);
+    CHECK(after.placements[i].accepted_utime == before.placements[i].accepted_utime);
+    CHECK((after.placements[i].to_global.translation() -
+           before.placements[i].to_global.translation())
+              .norm() < 1e-9);
+    CHECK(after.placements[i].to_global.angle() ==
+          Approx(before.placements[i].to_global.angle()).margin(1e-12));
+  }
+  CHECK(after.merged.cells == before.merged.cells);
+}
+
+TEST_CASE("online merger restores only the robots of its own team") {
+  if (testing::TestMapsMissing()) return;
+  const ThreeMaps three = MakeThreeMaps();
+  OnlineMerger merger({"R1", "R2", "R3"}, OnlineMergerOptions{});
+  for (const NamedGrid& m : three.maps) merger.SetMap(m.name, m.grid);
+  OnlineMerger smaller({"R1", "R3"}, OnlineMergerOptions{});
+  CHECK(smaller.Restore(merger.Checkpoint(0)) == 2);
+  CHECK(smaller.Checkpoint(0).maps.size() == 2);
+}
+
 TEST_CASE("online merger marks robots outside the global map as not placed") {
   if (testing::TestMapsMissing()) return;
   ThreeMaps three = MakeThreeMaps();

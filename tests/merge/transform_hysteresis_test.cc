@@ -95,6 +95,26 @@ TEST_CASE("hysteresis: a revoked transform is forgotten, a replaced one held at 
   }
 }
 
+TEST_CASE("hysteresis: a restored state continues a challenger's streak where it stopped") {
+  TransformHysteresisOptions options;
+  options.confirmations_to_replace = 3;
+  TransformHysteresis original(options);
+  REQUIRE(original.Update(true, Rigid2(1.0, 0.0, 0.0), 0.90));
+  const Rigid2 challenger(3.0, 0.0, 0.0);
+  CHECK_FALSE(original.Update(true, challenger, 0.95));
+  CHECK_FALSE(original.Update(true, challenger, 0.95));
+
+  TransformHysteresis restored(options);
+  restored.Restore(original.state());
+  CHECK(restored.transform().x() == 1.0);
+  CHECK(restored.changes() == original.changes());
+  // The third agreeing challenger replaces the held transform in both.
+  CHECK(original.Update(true, challenger, 0.95));
+  CHECK(restored.Update(true, challenger, 0.95));
+  CHECK(restored.transform().x() == Approx(3.0));
+  CHECK(restored.changes() == original.changes());
+}
+
 }  // namespace
 }  // namespace merge
 }  // namespace mrslam
