@@ -104,6 +104,107 @@ void TexturedQuad(GLuint texture, const Eigen::Vector2d& origin, double w, doubl
 
 cv::Scalar Bgr(const Color& c) { return cv::Scalar(c.b, c.g, c.r); }
 
+// An orthographic projection onto the view's world extent, cleared to the background, with
+// alpha blending on.
+void BeginFrame(const View& view, int w, int h) {
+  const double m_per_px = 1.0 / view.pixels_per_metre();
+  glViewport(0, 0, w, h);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(view.world_min().x(), view.world_min().x() + w * m_per_px, view.world_min().y(),
+          view.world_min().y() + h * m_per_px, -1.0, 1.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glClearColor(kBackgroundColor.r / 255.0f, kBackgroundColor.g / 255.0f,
+               kBackgroundColor.b / 255.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+// The swept area as one light fan, every n-th beam as a line (a few hundred lines cost far
+// less than all of them on llvmpipe and look the same), every hit as a dot.
+void DrawLaser(const RobotView& robot, const RendererOptions& options) {
+  const size_t stride = static_cast<size_t>(std::max(1, options.ray_line_stride));
+  const Eigen::Vector2d origin = robot.pose.translation();
+  if (options.scan_fan_alpha > 0.0) {
+    SetColor(robot.color, options.scan_fan_alpha);
+    glBegin(GL_TRIANGLE_FAN);
+    glVertex2d(origin.x(), origin.y());
+    for (const Ray& ray : robot.rays) glVertex2d(ray.end.x(), ray.end.y());
+    glEnd();
+  }
+  glLineWidth(1.0f);
+  glBegin(GL_LINES);
+  for (size_t i = 0; i < robot.rays.size(); i += stride) {
+    const Ray& ray = robot.rays[i];
+    if (ray.hit) {
+      SetColor(robot.color, options.ray_hit_alpha);
+    } else {
+      SetColor(kRayMissColor, 0.3);
+    }
+    glVertex2d(origin.x(), origin.y());
+    glVertex2d(ray.end.x(), ray.end.y());
+  }
+  glEnd();
+  if (options.hit_point_px > 0.0) {
+    glPointSize(static_cast<float>(options.hit_point_px));
+    SetColor(robot.color);
+    glBegin(GL_POINTS);
+    for (const Ray& ray : robot.rays) {
+      if (ray.hit) glVertex2d(ray.end.x(), ray.end.y());
+    }
+    glEnd();
+  }
+}
+
+// The trail, the planned path and the target as a ring with a cross.
+void DrawTrailPathAndTarget(const RobotView& robot, const RendererOptions& options,
+                            double m_per_px) {
+  glLineWidth(static_cast<float>(options.trail_width_px));
+  SetColor(robot.color, 0.6);
+  Polyline(robot.trail);
+  if (!robot.path.empty()) {
+    glLineWidth(static_cast<float>(options.path_width_px));
+    SetColor(robot.color);
+    Polyline(robot.path);
+  }
+  if (robot.has_target) {
+    const double r = std::max(robot.radius, 6.0 * m_per_px);
+    glLineWidth(3.0f);
+    SetColor(robot.color);
+    Ring(robot.target, r);
+    glBegin(GL_LINES);
+    glVertex2d(robot.target.x() - r, robot.target.y() - r);
+    glVertex2d(robot.target.x() + r, robot.target.y() + r);
+    glVertex2d(robot.target.x() - r, robot.target.y() + r);
+    glVertex2d(robot.target.x() + r, robot.target.y() - r);
+    glEnd();
+  }
+}
+
+// The robot as a disc with an outline and a heading mark, at least a few pixels wide so that
+// small robots on big maps stay visible.
+void DrawRobot(const RobotView& robot, double m_per_px) {
+  const double r = std::max(robot.radius, 5.0 * m_per_px);
+  const Eigen::Vector2d c = robot.pose.translation();
+  SetColor(robot.color, 1.0);
+  Disc(c, r);
+  glLineWidth(2.0f);
+  SetColor(kWallColor);
+  Ring(c, r);
+  // The heading mark starts off-centre so that the centre pixel keeps the robot's colour.
+  const Eigen::Vector2d heading(std::cos(robot.pose.angle()), std::sin(robot.pose.angle()));
+  glLineWidth(3.0f);
+  glBegin(GL_LINES);
+  const Eigen::Vector2d a = c + 0.4 * r * heading;
+  const Eigen::Vector2d b = c + r * heading;
+  glVertex2d(a.x(), a.y());
+  glVertex2d(b.x(), b.y());
+  glEnd();
+}
+
 }  // namespace
 
 Color RobotPaletteColor(int index) {
@@ -204,19 +305,7 @@ cv::Mat Renderer::Render(const Scene& scene) {
   }
 
   const double m_per_px = 1.0 / view_.pixels_per_metre();
-  glViewport(0, 0, w, h);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(view_.world_min().x(), view_.world_min().x() + w * m_per_px, view_.world_min().y(),
-          view_.world_min().y() + h * m_per_px, -1.0, 1.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDisable(GL_DEPTH_TEST);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glClearColor(kBackgroundColor.r / 255.0f, kBackgroundColor.g / 255.0f,
-               kBackgroundColor.b / 255.0f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  BeginFrame(view_, w, h);
 
   // True walls, opaque: no blending saves a read of every pixel.
   const GridGeometry& plan = floor_plan_.geometry;
@@ -242,83 +331,11 @@ cv::Mat Renderer::Render(const Scene& scene) {
   }
 
   // Laser rays, trails and paths, then targets, then the robots on top.
-  // Laser: the swept area as one light fan, every n-th beam as a line (a few hundred lines
-  // cost far less than all of them on llvmpipe and look the same), every hit as a dot.
-  const size_t stride = static_cast<size_t>(std::max(1, options_.ray_line_stride));
   for (const RobotView& robot : scene.robots) {
-    if (robot.rays.empty()) continue;
-    const Eigen::Vector2d origin = robot.pose.translation();
-    if (options_.scan_fan_alpha > 0.0) {
-      SetColor(robot.color, options_.scan_fan_alpha);
-      glBegin(GL_TRIANGLE_FAN);
-      glVertex2d(origin.x(), origin.y());
-      for (const Ray& ray : robot.rays) glVertex2d(ray.end.x(), ray.end.y());
-      glEnd();
-    }
-    glLineWidth(1.0f);
-    glBegin(GL_LINES);
-    for (size_t i = 0; i < robot.rays.size(); i += stride) {
-      const Ray& ray = robot.rays[i];
-      if (ray.hit) {
-        SetColor(robot.color, options_.ray_hit_alpha);
-      } else {
-        SetColor(kRayMissColor, 0.3);
-      }
-      glVertex2d(origin.x(), origin.y());
-      glVertex2d(ray.end.x(), ray.end.y());
-    }
-    glEnd();
-    if (options_.hit_point_px > 0.0) {
-      glPointSize(static_cast<float>(options_.hit_point_px));
-      SetColor(robot.color);
-      glBegin(GL_POINTS);
-      for (const Ray& ray : robot.rays) {
-        if (ray.hit) glVertex2d(ray.end.x(), ray.end.y());
-      }
-      glEnd();
-    }
+    if (!robot.rays.empty()) DrawLaser(robot, options_);
   }
-  for (const RobotView& robot : scene.robots) {
-    glLineWidth(static_cast<float>(options_.trail_width_px));
-    SetColor(robot.color, 0.6);
-    Polyline(robot.trail);
-    if (!robot.path.empty()) {
-      glLineWidth(static_cast<float>(options_.path_width_px));
-      SetColor(robot.color);
-      Polyline(robot.path);
-    }
-    if (robot.has_target) {
-      const double r = std::max(robot.radius, 6.0 * m_per_px);
-      glLineWidth(3.0f);
-      SetColor(robot.color);
-      Ring(robot.target, r);
-      glBegin(GL_LINES);
-      glVertex2d(robot.target.x() - r, robot.target.y() - r);
-      glVertex2d(robot.target.x() + r, robot.target.y() + r);
-      glVertex2d(robot.target.x() - r, robot.target.y() + r);
-      glVertex2d(robot.target.x() + r, robot.target.y() - r);
-      glEnd();
-    }
-  }
-  for (const RobotView& robot : scene.robots) {
-    // At least a few pixels wide, so that small robots on big maps stay visible.
-    const double r = std::max(robot.radius, 5.0 * m_per_px);
-    const Eigen::Vector2d c = robot.pose.translation();
-    SetColor(robot.color, 1.0);
-    Disc(c, r);
-    glLineWidth(2.0f);
-    SetColor(kWallColor);
-    Ring(c, r);
-    // The heading mark starts off-centre so that the centre pixel keeps the robot's colour.
-    const Eigen::Vector2d heading(std::cos(robot.pose.angle()), std::sin(robot.pose.angle()));
-    glLineWidth(3.0f);
-    glBegin(GL_LINES);
-    const Eigen::Vector2d a = c + 0.4 * r * heading;
-    const Eigen::Vector2d b = c + r * heading;
-    glVertex2d(a.x(), a.y());
-    glVertex2d(b.x(), b.y());
-    glEnd();
-  }
+  for (const RobotView& robot : scene.robots) DrawTrailPathAndTarget(robot, options_, m_per_px);
+  for (const RobotView& robot : scene.robots) DrawRobot(robot, m_per_px);
   glFinish();
 
   cv::Mat rgba(h, w, CV_8UC4, gl_->buffer.data());
