@@ -7,3 +7,10 @@ target_include_directories(mrslam_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mrslam_common PUBLIC Eigen3::Eigen
   PRIVATE ${OpenCV_LIBS} yaml-cpp PkgConfig::ZSTD)
 add_library(mrslam::common ALIAS mrslam_common)
+
+# mrslam_options_section: the reader of scenario sections (common/options_section.h), apart
+# so that the geometry above does not pull in yaml-cpp for its users.
+add_library(mrslam_options_section options_section.cc)
+target_include_directories(mrslam_options_section PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(mrslam_options_section PUBLIC yaml-cpp)
+add_library(mrslam::options_section ALIAS mrslam_options_section)

@@ -4,17 +4,17 @@
 #include <cmath>
 #include <tuple>
 
-#include "sim/scenario/section.h"
+#include "common/options_section.h"
 
 namespace mrslam {
 namespace datasets {
 
 LogPlayerOptions ReadLogPlayerOptions(const YAML::Node& section, const std::string& file) {
   LogPlayerOptions options;
-  sim::Section s(file, "logplay", section);
+  Section s(file, "logplay", section);
   s.Optional("settle_time", &options.settle_time_s, "a number of seconds");
   s.RejectUnknownKeys();
-  sim::CheckNonNegative(s, "settle_time", options.settle_time_s);
+  CheckNonNegative(s, "settle_time", options.settle_time_s);
   return options;
 }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <regex>
 
-#include "sim/scenario/section.h"
+#include "common/options_section.h"
 
 namespace mrslam::sim {
 namespace {

@@ -9,7 +9,7 @@
 #include "common/data_directory.h"
 #include "common/errors.h"
 #include "common/map_image.h"
-#include "sim/scenario/section.h"
+#include "common/options_section.h"
 
 namespace mrslam::sim {
 namespace {

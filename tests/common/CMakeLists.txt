@@ -1,2 +1,4 @@
 # Area "tools": shared grid, image and geometry code.
-mrslam_add_catch_test(common_test tools SOURCES map_image_test.cc beam_directions_test.cc LIBS mrslam::common)
+mrslam_add_catch_test(common_test tools
+  SOURCES map_image_test.cc beam_directions_test.cc options_section_test.cc
+  LIBS mrslam::common mrslam::options_section)
