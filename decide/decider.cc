@@ -331,8 +331,7 @@ std::optional<Eigen::Vector2d> SoloExplorer::Choose(const OccupancyGrid& map,
       blocked = blocked || (f.target - b).norm() <= blacklist_radius_m_;
     const double cost = field.At(f.target);
     if (blocked || !std::isfinite(cost)) continue;
-    const double score =
-        cost - decision_options_.size_gain * std::min(f.size_m, decision_options_.size_cap_m);
+    const double score = FrontierScore(cost, f.size_m, decision_options_);
     if (!best || score < best_score) {
       best = f.target;
       best_score = score;

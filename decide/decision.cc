@@ -9,7 +9,7 @@ namespace mrslam::decide {
 namespace {
 
 double Score(const DecisionInput& in, const DecisionOptions& o, int r, int c) {
-  return in.cost[r][c] - o.size_gain * std::min(in.candidates[c].size_m, o.size_cap_m);
+  return FrontierScore(in.cost[r][c], in.candidates[c].size_m, o);
 }
 
 bool ClearlyBetter(double challenger, double current, const DecisionOptions& o) {

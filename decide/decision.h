@@ -2,6 +2,7 @@
 #define MRSLAM_DECIDE_DECISION_H_
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -108,6 +109,12 @@ Policy ParsePolicy(const std::string& name);  // throws InputError on an unknown
 const char* PolicyName(Policy policy);
 std::vector<Order> Decide(Policy policy, const DecisionInput& input,
                           const DecisionOptions& options = {});
+
+// The paper policy's score of a frontier (lower is better): path cost - size_gain *
+// min(size, size_cap). SoloExplorer ranks a lone robot's frontiers by it too.
+inline double FrontierScore(double path_cost, double size_m, const DecisionOptions& options) {
+  return path_cost - options.size_gain * std::min(size_m, options.size_cap_m);
+}
 
 // The candidate a robot's target lies on, or -1.
 int MatchTarget(const DecisionInput& input, int robot, double match_radius_m);
