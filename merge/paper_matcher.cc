@@ -1,5 +1,6 @@
 #include "merge/paper_matcher.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -262,23 +263,16 @@ NormalEquations AccumulateNormalEquations(const ClassifiedGrid& a, const Distanc
   return ne;
 }
 
-double Determinant3(const double m[3][3]) {
-  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-}
-
-// Solves h delta = -g by Cramer's rule; false when h is (nearly) singular.
+// Solves h delta = -g; LDLT since the damped normal equations are symmetric positive
+// definite. False when h is (nearly) singular.
 bool SolveStep(const double h[3][3], const double g[3], double delta[3]) {
-  const double det = Determinant3(h);
-  if (std::fabs(det) < 1e-12) return false;
-  for (int col = 0; col < 3; ++col) {
-    double m[3][3];
-    for (int r = 0; r < 3; ++r) {
-      for (int k = 0; k < 3; ++k) m[r][k] = (k == col) ? -g[r] : h[r][k];
-    }
-    delta[col] = Determinant3(m) / det;
+  Eigen::Matrix3d hm;
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k) hm(r, k) = h[r][k];
   }
+  if (std::fabs(hm.determinant()) < 1e-12) return false;
+  const Eigen::Vector3d d = hm.ldlt().solve(-Eigen::Vector3d(g[0], g[1], g[2]));
+  for (int r = 0; r < 3; ++r) delta[r] = d[r];
   return true;
 }
 
