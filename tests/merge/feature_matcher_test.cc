@@ -11,10 +11,10 @@ namespace merge {
 namespace {
 
 using testing::AngleErrorDeg;
+using testing::KnownPair;
 using testing::LoadTestMap;
+using testing::MakeKnownPair;
 using testing::MeanPointError;
-using testing::Turn;
-using testing::Window;
 
 TEST_CASE("feature baselines sit behind the same interface and find an easy transform") {
   if (testing::TestMapsMissing()) return;
@@ -22,16 +22,13 @@ TEST_CASE("feature baselines sit behind the same interface and find an easy tran
   const std::unique_ptr<MapMatcher> matcher = CreateMatcher(method);
   CHECK(matcher->name() == method);
   const OccupancyGrid map = LoadTestMap("gdc3_offices");
-  const OccupancyGrid a = Window(map, 0, 0, 420, 420);
-  Rigid2 canvas_to_window;
-  const OccupancyGrid b = Turn(Window(map, 150, 0, 420, 420), 0.5, 0.0, 0.0, &canvas_to_window);
-  const Rigid2 truth = Rigid2(150.0, 0.0, 0.0) * canvas_to_window;
-  const MergeResult r = matcher->Match(a, b);
+  const KnownPair pair = MakeKnownPair(map, map, 0.5, 0.0, 0.0, 150);
+  const MergeResult r = matcher->Match(pair.a, pair.b);
   INFO(method << ": " << RejectReasonName(r.reason) << " " << r.detail);
   REQUIRE(r.accepted);
   CHECK(r.confidence > 1.0);
-  CHECK(MeanPointError(b, r.cells_b_to_a, truth) <= 3.0);
-  CHECK(AngleErrorDeg(r.cells_b_to_a, truth) <= 2.0);
+  CHECK(MeanPointError(pair.b, r.cells_b_to_a, pair.truth) <= 3.0);
+  CHECK(AngleErrorDeg(r.cells_b_to_a, pair.truth) <= 2.0);
 }
 
 TEST_CASE("feature baselines reject empty and featureless maps") {

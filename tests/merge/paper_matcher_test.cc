@@ -12,32 +12,24 @@ namespace merge {
 namespace {
 
 using testing::AngleErrorDeg;
+using testing::KnownPair;
 using testing::LoadTestMap;
+using testing::MakeKnownPair;
 using testing::MeanPointError;
+using testing::Radians;
 using testing::Turn;
 using testing::Window;
 
 // Two windows of the real office crop overlapping by about half, B turned and shifted.
-struct KnownPair {
-  OccupancyGrid a, b;
-  Rigid2 truth;  // B cells -> A cells
-};
-
-KnownPair MakeKnownPair(double theta_deg, double sx, double sy) {
+KnownPair MakeOfficePair(double theta_deg, double sx, double sy) {
   const OccupancyGrid map = LoadTestMap("gdc3_offices");
-  KnownPair pair;
-  pair.a = Window(map, 0, 0, 420, 420);
-  const OccupancyGrid b_window = Window(map, 220, 0, 420, 420);
-  Rigid2 canvas_to_window;
-  pair.b = Turn(b_window, theta_deg * M_PI / 180.0, sx, sy, &canvas_to_window);
-  pair.truth = Rigid2(220.0, 0.0, 0.0) * canvas_to_window;
-  return pair;
+  return MakeKnownPair(map, map, Radians(theta_deg), sx, sy);
 }
 
 TEST_CASE("paper matcher recovers a known transform on a real map in every quadrant") {
   if (testing::TestMapsMissing()) return;
   const double theta = GENERATE(17.0, 107.0, 197.0, 287.0, 0.0, 90.0, -45.0);
-  const KnownPair pair = MakeKnownPair(theta, 3.3, -2.6);
+  const KnownPair pair = MakeOfficePair(theta, 3.3, -2.6);
   const PaperMatcher matcher;
   const MergeResult r = matcher.Match(pair.a, pair.b);
   INFO("theta " << theta << " reason " << RejectReasonName(r.reason) << " " << r.detail);
@@ -66,7 +58,7 @@ TEST_CASE("paper-exact configuration is the paper's, with every improvement off"
   // Its decisions follow its thresholds alone.
   const PaperMatcher matcher(o, "paper-exact");
   for (const double theta : {63.0, 150.0}) {
-    const KnownPair pair = MakeKnownPair(theta, 0.0, 0.0);
+    const KnownPair pair = MakeOfficePair(theta, 0.0, 0.0);
     const MergeResult r = matcher.Match(pair.a, pair.b);
     if (r.accepted) {
       CHECK(r.similarity >= 0.9);
@@ -161,7 +153,7 @@ TEST_CASE("cell and frame transforms convert both ways") {
 
 TEST_CASE("unequal resolutions and origins are matched on the finer grid") {
   if (testing::TestMapsMissing()) return;
-  const KnownPair pair = MakeKnownPair(40.0, 0.0, 0.0);
+  const KnownPair pair = MakeOfficePair(40.0, 0.0, 0.0);
   OccupancyGrid a = pair.a;
   a.geometry.origin = Eigen::Vector2d(1.5, -2.0);
   // B at twice the cell size: every other cell, with walls kept where any of the four is one.

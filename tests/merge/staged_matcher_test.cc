@@ -12,26 +12,13 @@ namespace merge {
 namespace {
 
 using testing::AngleErrorDeg;
+using testing::KnownPair;
 using testing::LoadTestMap;
+using testing::MakeKnownPair;
 using testing::MeanPointError;
+using testing::Radians;
 using testing::Turn;
 using testing::Window;
-
-struct KnownPair {
-  OccupancyGrid a, b;
-  Rigid2 truth;  // B cells -> A cells
-};
-
-// Two windows of the real office crop overlapping by about half, B turned by theta.
-KnownPair MakeKnownPair(const OccupancyGrid& map_a, const OccupancyGrid& map_b, double theta_deg) {
-  KnownPair pair;
-  pair.a = Window(map_a, 0, 0, 420, 420);
-  const OccupancyGrid b_window = Window(map_b, 220, 0, 420, 420);
-  Rigid2 canvas_to_window;
-  pair.b = Turn(b_window, theta_deg * M_PI / 180.0, 2.5, -1.5, &canvas_to_window);
-  pair.truth = Rigid2(220.0, 0.0, 0.0) * canvas_to_window;
-  return pair;
-}
 
 // Furniture moved in: 10 x 10 cell (0.5 m) cabinets in the map's free space, each at least
 // 14 cells (0.7 m) from any other wall.
@@ -56,7 +43,7 @@ OccupancyGrid WithFurniture(OccupancyGrid map, int boxes, uint64_t seed) {
 TEST_CASE("staged matcher with its fallback off is the first stage alone") {
   if (testing::TestMapsMissing()) return;
   const OccupancyGrid map = LoadTestMap("gdc3_offices");
-  const KnownPair pair = MakeKnownPair(map, map, 107.0);
+  const KnownPair pair = MakeKnownPair(map, map, Radians(107.0), 2.5, -1.5);
   StagedMatcherOptions options;
   options.fallback_enabled = false;
   options.dense_enabled = false;
@@ -76,7 +63,7 @@ TEST_CASE(
   if (testing::TestMapsMissing()) return;
   const OccupancyGrid map = LoadTestMap("gdc3_offices");
   const double theta = GENERATE(17.0, 197.0, -45.0);
-  const KnownPair pair = MakeKnownPair(map, WithFurniture(map, 100, 3), theta);
+  const KnownPair pair = MakeKnownPair(map, WithFurniture(map, 100, 3), Radians(theta), 2.5, -1.5);
   const MergeResult first = PaperMatcher().Match(pair.a, pair.b);
   INFO("theta " << theta << ": first stage " << RejectReasonName(first.reason) << " "
                 << first.detail << ", wall agreement " << first.wall_agreement);
@@ -105,7 +92,7 @@ TEST_CASE("staged matcher merges a real re-mapped pair (ut_gdc3 3 and 3ne) at it
   const OccupancyGrid crop_a = Window(whole_a, 440, bottom_a, 700, 420);
   const OccupancyGrid crop_b = Window(whole_b, 440 - 2, bottom_a - shift_y, 700, 420);
   const double theta = GENERATE(0.0, 107.0, 250.0);
-  const KnownPair pair = MakeKnownPair(crop_a, crop_b, theta);
+  const KnownPair pair = MakeKnownPair(crop_a, crop_b, Radians(theta), 2.5, -1.5);
   const MergeResult r = StagedMatcher().Match(pair.a, pair.b);
   INFO("theta " << theta << ": " << RejectReasonName(r.reason) << " " << r.detail);
   REQUIRE(r.accepted);
@@ -134,7 +121,7 @@ TEST_CASE("the dense stage finds a known transform where corners give no hypothe
   if (testing::TestMapsMissing()) return;
   const OccupancyGrid map = LoadTestMap("gdc3_offices");
   const double theta = GENERATE(17.0, 107.0, 211.0, -45.0);
-  const KnownPair pair = MakeKnownPair(map, map, theta);
+  const KnownPair pair = MakeKnownPair(map, map, Radians(theta), 2.5, -1.5);
   StagedMatcherOptions options;
   options.first.corners.max_corners = 3;  // too few corners for 5 inliers
   options.fallback_enabled = false;

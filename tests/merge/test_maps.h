@@ -102,6 +102,27 @@ inline OccupancyGrid Turn(const OccupancyGrid& src, double theta, double sx, dou
   return out;
 }
 
+// Two 420 x 420 windows overlapping by about half, with their truth: A at cells [0, 420) of
+// map_a, B at [b_x0, b_x0 + 420) of map_b, turned by theta (rad) and shifted by (sx, sy)
+// cells. map_b may be another mapping of map_a's place, in map_a's cells.
+struct KnownPair {
+  OccupancyGrid a, b;
+  Rigid2 truth;  // B cells -> A cells
+};
+
+inline double Radians(double deg) { return deg * M_PI / 180.0; }
+
+inline KnownPair MakeKnownPair(const OccupancyGrid& map_a, const OccupancyGrid& map_b, double theta,
+                               double sx = 0.0, double sy = 0.0, int b_x0 = 220) {
+  KnownPair pair;
+  pair.a = Window(map_a, 0, 0, 420, 420);
+  const OccupancyGrid b_window = Window(map_b, b_x0, 0, 420, 420);
+  Rigid2 canvas_to_window;
+  pair.b = Turn(b_window, theta, sx, sy, &canvas_to_window);
+  pair.truth = Rigid2(b_x0, 0.0, 0.0) * canvas_to_window;
+  return pair;
+}
+
 // Mean distance (cells) between where two transforms put the known cells of g.
 inline double MeanPointError(const OccupancyGrid& g, const Rigid2& estimate, const Rigid2& truth) {
   double sum = 0.0;
