@@ -62,7 +62,8 @@ void RunView::SetScan(const std::string& robot, double angle_min, double angle_i
     if (!std::isfinite(r) || r < 0.0) continue;
     const double a = angle_min + angle_increment * static_cast<double>(i);
     const Eigen::Vector2d dir(std::cos(a), std::sin(a));
-    if (r <= range_max) {
+    // A reading at range_max is the laser's "no return" (slam::IsNoReturn), not a wall there.
+    if (r < range_max) {
       track->rays_body.push_back({r * dir, true});
     } else if (options_.draw_ray_misses) {
       track->rays_body.push_back({range_max * dir, false});

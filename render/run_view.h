@@ -49,7 +49,8 @@ class RunView {
   const std::vector<RunRobot>& robots() const { return robots_; }
 
   void SetTruePose(const std::string& robot, const Rigid2& pose);
-  // A scan in the robot's base frame; no-hit beams carry a range above range_max.
+  // A scan in the robot's base frame; a range at or above range_max is a beam without a return,
+  // drawn as a miss to range_max (or not at all without draw_ray_misses).
   void SetScan(const std::string& robot, double angle_min, double angle_increment, double range_max,
                const std::vector<float>& ranges);
   void SetState(const std::string& robot, const std::string& state);

@@ -44,6 +44,30 @@ TEST_CASE("scans become world rays at the true pose and no-hit beams become miss
   CHECK(Near(luna.rays[1].end, {1.0, 2.0}));
 }
 
+TEST_CASE("a reading at range_max is a miss at range_max, or dropped without misses") {
+  // Real logs mark "no return" with the range_max value itself (81.83 m in the Intel log).
+  const std::vector<float> ranges = {2.0f, 81.83f, 90.0f};
+  const double range_max = 81.83f;
+  RunView view = TwoRobots();
+  view.SetScan("Jade", 0.0, M_PI / 2, range_max, ranges);
+  const RobotView jade = view.BuildScene(1.0).robots[0];
+  REQUIRE(jade.rays.size() == 3);
+  CHECK(jade.rays[0].hit);
+  for (int i = 1; i < 3; ++i) {
+    CHECK_FALSE(jade.rays[i].hit);
+    CHECK((jade.rays[i].end - Eigen::Vector2d(1.0, 1.0)).norm() == Approx(range_max));
+  }
+
+  RunViewOptions options;
+  options.draw_ray_misses = false;
+  RunView hits_only({{"Jade", Rigid2(1.0, 1.0, 0.0)}}, options);
+  hits_only.SetScan("Jade", 0.0, M_PI / 2, range_max, ranges);
+  const RobotView only = hits_only.BuildScene(1.0).robots[0];
+  REQUIRE(only.rays.size() == 1);
+  CHECK(only.rays[0].hit);
+  CHECK(Near(only.rays[0].end, {3.0, 1.0}));
+}
+
 TEST_CASE("trails grow only when the robot moves") {
   RunView view = TwoRobots();
   for (int i = 0; i < 100; ++i) view.SetTruePose("Jade", Rigid2(1.0 + 0.001 * i, 1.0, 0.0));
