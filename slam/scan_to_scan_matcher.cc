@@ -108,6 +108,118 @@ PreparedScan ScanToScanMatcher::Prepare(const std::vector<Eigen::Vector2d>& poin
   return scan;
 }
 
+namespace {
+
+// The Gauss-Newton normal equations of one iteration, summed over the correspondences.
+struct NormalEquations {
+  double h00 = 0, h01 = 0, h02 = 0, h11 = 0, h12 = 0, h22 = 0, g0 = 0, g1 = 0, g2 = 0;
+  int correspondences = 0;
+  double chi2 = 0.0, squared_distance = 0.0;
+};
+
+// The nearest reference return within max_distance2 of (px, py) whose normal faces the same
+// way as (nqx, nqy), or -1; the 3 x 3 buckets around it hold every candidate.
+int NearestCompatibleReturn(const PreparedScan& reference, double px, double py, double nqx,
+                            double nqy, double max_distance2, double cos_normal) {
+  const double inv_bucket = 1.0 / reference.bucket_size;
+  const int bx = static_cast<int>(std::floor(px * inv_bucket)) - reference.bucket_min_x;
+  const int by = static_cast<int>(std::floor(py * inv_bucket)) - reference.bucket_min_y;
+  int best = -1;
+  double best_d2 = max_distance2;
+  for (int yy = std::max(0, by - 1); yy <= std::min(reference.bucket_height - 1, by + 1); ++yy) {
+    for (int xx = std::max(0, bx - 1); xx <= std::min(reference.bucket_width - 1, bx + 1); ++xx) {
+      const int bucket = yy * reference.bucket_width + xx;
+      for (int k = reference.bucket_start[bucket]; k < reference.bucket_start[bucket + 1]; ++k) {
+        const int j = reference.bucket_points[k];
+        const Eigen::Vector2d& r = reference.points[j];
+        const double dx = px - r.x(), dy = py - r.y();
+        const double d2 = dx * dx + dy * dy;
+        if (d2 >= best_d2) continue;
+        const Eigen::Vector2d& nr = reference.normals[j];
+        if (nr.x() * nqx + nr.y() * nqy < cos_normal) continue;
+        best = j;
+        best_d2 = d2;
+      }
+    }
+  }
+  return best;
+}
+
+// Pairs every line-like query return, moved by (x, y, theta), with a reference line and sums
+// the Huber-weighted point-to-line residuals, each whitened by both returns' range noise.
+NormalEquations SumNormalEquations(const ScanToScanMatcherOptions& o, const PreparedScan& reference,
+                                   const PreparedScan& query, double x, double y, double theta,
+                                   double max_distance2) {
+  const double cos_normal = std::cos(o.max_normal_angle);
+  const double c = std::cos(theta), s = std::sin(theta);
+  NormalEquations eq;
+  const int n = static_cast<int>(query.points.size());
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d& nq = query.normals[i];
+    if (nq.x() == 0.0 && nq.y() == 0.0) continue;
+    const Eigen::Vector2d& q = query.fitted[i];
+    const double rqx = c * q.x() - s * q.y();
+    const double rqy = s * q.x() + c * q.y();
+    const double px = x + rqx, py = y + rqy;
+    const double nqx = c * nq.x() - s * nq.y();
+    const double nqy = s * nq.x() + c * nq.y();
+    const int best =
+        NearestCompatibleReturn(reference, px, py, nqx, nqy, max_distance2, cos_normal);
+    if (best < 0) continue;
+    const Eigen::Vector2d& r = reference.fitted[best];
+    const Eigen::Vector2d& nr = reference.normals[best];
+    const double e = nr.x() * (px - r.x()) + nr.y() * (py - r.y());
+    const double sigma2 =
+        static_cast<double>(query.range_stddev[i]) * query.range_stddev[i] +
+        static_cast<double>(reference.range_stddev[best]) * reference.range_stddev[best];
+    const double z = std::abs(e) / std::sqrt(sigma2);
+    const double robust = z <= o.huber_scale ? 1.0 : o.huber_scale / z;
+    const double w = robust / sigma2;
+    const double jt = nr.x() * -rqy + nr.y() * rqx;
+    eq.h00 += w * nr.x() * nr.x();
+    eq.h01 += w * nr.x() * nr.y();
+    eq.h02 += w * nr.x() * jt;
+    eq.h11 += w * nr.y() * nr.y();
+    eq.h12 += w * nr.y() * jt;
+    eq.h22 += w * jt * jt;
+    eq.g0 += w * nr.x() * e;
+    eq.g1 += w * nr.y() * e;
+    eq.g2 += w * jt * e;
+    eq.chi2 += robust * z * z;
+    eq.squared_distance += e * e;
+    ++eq.correspondences;
+  }
+  return eq;
+}
+
+// The match at the final pose, with the Hessian's inverse as covariance scaled up when the
+// residuals are larger than the noise model; empty when it fails the acceptance limits.
+std::optional<ScanToScanMatch> AcceptMatch(const ScanToScanMatcherOptions& o,
+                                           const PreparedScan& query, const Rigid2& initial,
+                                           const Rigid2& relative, const Eigen::Matrix3d& hessian,
+                                           const NormalEquations& eq, int iterations) {
+  ScanToScanMatch match;
+  match.relative = relative;
+  match.correspondences = eq.correspondences;
+  match.overlap = static_cast<double>(eq.correspondences) / query.line_points;
+  match.rms_residual = std::sqrt(eq.squared_distance / eq.correspondences);
+  match.iterations = iterations;
+  const double dof = std::max(1, eq.correspondences - 3);
+  const double variance_factor = std::max(1.0, eq.chi2 / dof);
+  Eigen::Matrix3d information = hessian / variance_factor;
+  information.diagonal().array() += 1e-9;
+  match.covariance = information.ldlt().solve(Eigen::Matrix3d::Identity());
+  const Rigid2 correction = initial.inverse() * match.relative;
+  if (match.overlap < o.min_overlap || !match.covariance.allFinite() ||
+      correction.translation().norm() > o.max_correction_distance ||
+      std::abs(correction.angle()) > o.max_correction_angle) {
+    return std::nullopt;
+  }
+  return match;
+}
+
+}  // namespace
+
 std::optional<ScanToScanMatch> ScanToScanMatcher::Match(const PreparedScan& reference,
                                                         const PreparedScan& query,
                                                         const Rigid2& initial) const {
@@ -115,87 +227,22 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::Match(const PreparedScan& refe
   if (reference.line_points < o.min_correspondences || query.line_points < o.min_correspondences) {
     return std::nullopt;
   }
-  const double cos_normal = std::cos(o.max_normal_angle);
-  const double inv_bucket = 1.0 / reference.bucket_size;
   const int shrink_iterations = std::max(1, o.max_iterations / 2);
   double x = initial.x(), y = initial.y(), theta = initial.angle();
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
-  int correspondences = 0;
-  double chi2 = 0.0, squared_distance = 0.0;
+  NormalEquations eq;
   int iteration = 0;
   for (; iteration < o.max_iterations; ++iteration) {
     const double f = std::min(1.0, static_cast<double>(iteration) / shrink_iterations);
     const double max_distance =
         o.initial_correspondence_distance +
         f * (o.final_correspondence_distance - o.initial_correspondence_distance);
-    const double max_distance2 = max_distance * max_distance;
-    const double c = std::cos(theta), s = std::sin(theta);
-    double h00 = 0, h01 = 0, h02 = 0, h11 = 0, h12 = 0, h22 = 0, g0 = 0, g1 = 0, g2 = 0;
-    correspondences = 0;
-    chi2 = 0.0;
-    squared_distance = 0.0;
-    const int n = static_cast<int>(query.points.size());
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector2d& nq = query.normals[i];
-      if (nq.x() == 0.0 && nq.y() == 0.0) continue;
-      const Eigen::Vector2d& q = query.fitted[i];
-      const double rqx = c * q.x() - s * q.y();
-      const double rqy = s * q.x() + c * q.y();
-      const double px = x + rqx, py = y + rqy;
-      const double nqx = c * nq.x() - s * nq.y();
-      const double nqy = s * nq.x() + c * nq.y();
-      const int bx = static_cast<int>(std::floor(px * inv_bucket)) - reference.bucket_min_x;
-      const int by = static_cast<int>(std::floor(py * inv_bucket)) - reference.bucket_min_y;
-      int best = -1;
-      double best_d2 = max_distance2;
-      for (int yy = std::max(0, by - 1); yy <= std::min(reference.bucket_height - 1, by + 1);
-           ++yy) {
-        for (int xx = std::max(0, bx - 1); xx <= std::min(reference.bucket_width - 1, bx + 1);
-             ++xx) {
-          const int bucket = yy * reference.bucket_width + xx;
-          for (int k = reference.bucket_start[bucket]; k < reference.bucket_start[bucket + 1];
-               ++k) {
-            const int j = reference.bucket_points[k];
-            const Eigen::Vector2d& r = reference.points[j];
-            const double dx = px - r.x(), dy = py - r.y();
-            const double d2 = dx * dx + dy * dy;
-            if (d2 >= best_d2) continue;
-            const Eigen::Vector2d& nr = reference.normals[j];
-            if (nr.x() * nqx + nr.y() * nqy < cos_normal) continue;
-            best = j;
-            best_d2 = d2;
-          }
-        }
-      }
-      if (best < 0) continue;
-      const Eigen::Vector2d& r = reference.fitted[best];
-      const Eigen::Vector2d& nr = reference.normals[best];
-      const double e = nr.x() * (px - r.x()) + nr.y() * (py - r.y());
-      const double sigma2 =
-          static_cast<double>(query.range_stddev[i]) * query.range_stddev[i] +
-          static_cast<double>(reference.range_stddev[best]) * reference.range_stddev[best];
-      const double z = std::abs(e) / std::sqrt(sigma2);
-      const double robust = z <= o.huber_scale ? 1.0 : o.huber_scale / z;
-      const double w = robust / sigma2;
-      const double jt = nr.x() * -rqy + nr.y() * rqx;
-      h00 += w * nr.x() * nr.x();
-      h01 += w * nr.x() * nr.y();
-      h02 += w * nr.x() * jt;
-      h11 += w * nr.y() * nr.y();
-      h12 += w * nr.y() * jt;
-      h22 += w * jt * jt;
-      g0 += w * nr.x() * e;
-      g1 += w * nr.y() * e;
-      g2 += w * jt * e;
-      chi2 += robust * z * z;
-      squared_distance += e * e;
-      ++correspondences;
-    }
-    if (correspondences < o.min_correspondences) return std::nullopt;
-    hessian << h00, h01, h02, h01, h11, h12, h02, h12, h22;
+    eq = SumNormalEquations(o, reference, query, x, y, theta, max_distance * max_distance);
+    if (eq.correspondences < o.min_correspondences) return std::nullopt;
+    hessian << eq.h00, eq.h01, eq.h02, eq.h01, eq.h11, eq.h12, eq.h02, eq.h12, eq.h22;
     Eigen::Matrix3d damped = hessian;
     damped.diagonal().array() += 1e-9 * (1.0 + damped.diagonal().array());
-    const Eigen::Vector3d step = damped.ldlt().solve(-Eigen::Vector3d(g0, g1, g2));
+    const Eigen::Vector3d step = damped.ldlt().solve(-Eigen::Vector3d(eq.g0, eq.g1, eq.g2));
     if (!step.allFinite()) return std::nullopt;
     x += step.x();
     y += step.y();
@@ -207,25 +254,7 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::Match(const PreparedScan& refe
     }
   }
   // Without convergence within max_iterations the last, small step is used as well.
-  ScanToScanMatch match;
-  match.relative = Rigid2(x, y, theta);
-  match.correspondences = correspondences;
-  match.overlap = static_cast<double>(correspondences) / query.line_points;
-  match.rms_residual = std::sqrt(squared_distance / correspondences);
-  match.iterations = iteration;
-  // The Hessian's inverse, scaled up when the residuals are larger than the noise model.
-  const double dof = std::max(1, correspondences - 3);
-  const double variance_factor = std::max(1.0, chi2 / dof);
-  Eigen::Matrix3d information = hessian / variance_factor;
-  information.diagonal().array() += 1e-9;
-  match.covariance = information.ldlt().solve(Eigen::Matrix3d::Identity());
-  const Rigid2 correction = initial.inverse() * match.relative;
-  if (match.overlap < o.min_overlap || !match.covariance.allFinite() ||
-      correction.translation().norm() > o.max_correction_distance ||
-      std::abs(correction.angle()) > o.max_correction_angle) {
-    return std::nullopt;
-  }
-  return match;
+  return AcceptMatch(o, query, initial, Rigid2(x, y, theta), hessian, eq, iteration);
 }
 
 }  // namespace slam
