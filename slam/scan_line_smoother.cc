@@ -30,11 +30,10 @@ struct LineFit {
 
 using Beam = ScanLineSmoother::Beam;
 
-// prefix is scratch space, kept by the caller so that fits do not allocate.
-LineFit FitLine(const std::vector<Beam>& beams, int first, int last,
-                const ScanLineSmootherOptions& o, std::vector<double>* prefix_sums) {
-  LineFit fit;
-  // Start: principal axes of the points, weighted by their noise.
+// The principal axes of beams [first, last], weighted by their noise, as the line the
+// maximum-likelihood fit starts from; false when the line passes through the sensor.
+bool InitialLine(const std::vector<Beam>& beams, int first, int last, double* phi_out,
+                 double* c_out) {
   double sw = 0, sx = 0, sy = 0;
   for (int i = first; i <= last; ++i) {
     const double w = beams[i].weight;
@@ -59,36 +58,47 @@ LineFit FitLine(const std::vector<Beam>& beams, int first, int last,
     phi += M_PI;
     c = -c;
   }
-  if (!(c > 1e-3)) return fit;  // the line passes through the sensor
+  *phi_out = phi;
+  *c_out = c;
+  return c > 1e-3;
+}
 
-  // Maximum likelihood under range noise: beam i meets the line at c / cos(phi - angle_i).
+// Gauss-Newton on (phi, c) under range noise, since only a beam's range is noisy: beam i
+// meets the line at c / cos(phi - angle_i). False when the fit degenerates.
+bool RefineLine(const std::vector<Beam>& beams, int first, int last,
+                const ScanLineSmootherOptions& o, double* phi, double* c, LineFit* fit) {
   for (int iteration = 0; iteration < o.fit_iterations; ++iteration) {
     Eigen::Matrix2d h = Eigen::Matrix2d::Zero();
     Eigen::Vector2d g = Eigen::Vector2d::Zero();
     int used = 0;
     for (int i = first; i <= last; ++i) {
-      const double cosine = std::cos(phi - beams[i].angle);
+      const double cosine = std::cos(*phi - beams[i].angle);
       if (cosine < o.min_incidence_cos) continue;
-      const double predicted = c / cosine;
-      const Eigen::Vector2d jacobian(c * std::sin(phi - beams[i].angle) / (cosine * cosine),
+      const double predicted = *c / cosine;
+      const Eigen::Vector2d jacobian(*c * std::sin(*phi - beams[i].angle) / (cosine * cosine),
                                      1.0 / cosine);
       const double w = beams[i].weight;
       h += w * jacobian * jacobian.transpose();
       g += w * jacobian * (beams[i].range - predicted);
       ++used;
     }
-    if (used < 2 || std::abs(h.determinant()) < 1e-12) return fit;
-    fit.information = h;
+    if (used < 2 || std::abs(h.determinant()) < 1e-12) return false;
+    fit->information = h;
     const Eigen::Vector2d step = h.inverse() * g;
-    phi += step.x();
-    c += step.y();
-    if (!(c > 1e-3)) return fit;
+    *phi += step.x();
+    *c += step.y();
+    if (!(*c > 1e-3)) return false;
     if (std::abs(step.x()) < 1e-7 && std::abs(step.y()) < 1e-7) break;
   }
+  return true;
+}
 
+// Sums the squared normalised residuals into the returned chi2 and fills fit's used and max_z,
+// and the prefix sums of the signed residuals (grazing beams count as 0).
+double ScoreResiduals(const std::vector<Beam>& beams, int first, int last,
+                      const ScanLineSmootherOptions& o, double phi, double c, LineFit* fit,
+                      std::vector<double>* prefix_sums) {
   double chi2 = 0.0;
-  // Signed normalised residuals, for the runs of one sign that a kink leaves (grazing
-  // beams count as 0).
   std::vector<double>& prefix = *prefix_sums;
   prefix.assign(last - first + 2, 0.0);
   for (int i = first; i <= last; ++i) {
@@ -98,30 +108,45 @@ LineFit FitLine(const std::vector<Beam>& beams, int first, int last,
       signed_z = (beams[i].range - c / cosine) / beams[i].sigma;
       const double z = std::abs(signed_z);
       chi2 += z * z;
-      ++fit.used;
-      if (z > fit.max_z) {
-        fit.max_z = z;
-        fit.max_z_index = i;
+      ++fit->used;
+      if (z > fit->max_z) {
+        fit->max_z = z;
+        fit->max_z_index = i;
       }
     }
     prefix[i - first + 1] = prefix[i - first] + signed_z;
   }
-  if (fit.used < 2) return fit;
-  // A corner or bend at a few returns hides in the mean and stays under max_z per return,
-  // but the sum over a window of k returns is k standard deviations of one sign, against
-  // sqrt(k) for noise.
+  return chi2;
+}
+
+// A corner or bend at a few returns hides in the mean and stays under max_z per return, but
+// the sum over a window of k returns is k standard deviations of one sign, against sqrt(k)
+// for noise: finds the window with the largest such sum.
+void FindKinkWindow(int first, int last, const std::vector<double>& prefix, LineFit* fit) {
   for (const int k : {3, 6, 12, 24}) {
     if (k > last - first + 1) break;
     const double norm = 1.0 / std::sqrt(static_cast<double>(k));
     for (int start = 0; start + k <= last - first + 1; ++start) {
       const double statistic = std::abs(prefix[start + k] - prefix[start]) * norm;
-      if (statistic > fit.max_window) {
-        fit.max_window = statistic;
-        fit.window_first = first + start;
-        fit.window_last = first + start + k - 1;
+      if (statistic > fit->max_window) {
+        fit->max_window = statistic;
+        fit->window_first = first + start;
+        fit->window_last = first + start + k - 1;
       }
     }
   }
+}
+
+// prefix is scratch space, kept by the caller so that fits do not allocate.
+LineFit FitLine(const std::vector<Beam>& beams, int first, int last,
+                const ScanLineSmootherOptions& o, std::vector<double>* prefix_sums) {
+  LineFit fit;
+  double phi = 0.0, c = 0.0;
+  if (!InitialLine(beams, first, last, &phi, &c)) return fit;
+  if (!RefineLine(beams, first, last, o, &phi, &c, &fit)) return fit;
+  const double chi2 = ScoreResiduals(beams, first, last, o, phi, c, &fit, prefix_sums);
+  if (fit.used < 2) return fit;
+  FindKinkWindow(first, last, *prefix_sums, &fit);
   fit.ok = true;
   fit.phi = phi;
   fit.c = c;
