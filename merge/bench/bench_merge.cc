@@ -481,78 +481,80 @@ double TimeMs(F&& f, int repeats) {
   return Median(times);
 }
 
-void PrintTables(const std::vector<SourceMap>& maps, int repeats) {
+// One map's row of Tables 1 and 2.
+struct TableRow {
+  std::string name;
+  double ours, harris, shi, fast, desc_ours, desc_orb, desc_sift;
+  size_t n_ours, n_harris, n_shi, n_fast;
+};
+
+TableRow MeasureTableRow(const SourceMap& m, int repeats) {
   using namespace mrslam::merge;
+  const CornerDetector detector{CornerDetectorOptions()};
+  const CylindricalDescriptor descriptor{CylindricalDescriptorOptions()};
+  TableRow row;
+  row.name = m.name;
+  const ClassifiedGrid cg = ClassifyGrid(m.grid);
+  const cv::Mat grey = ToGrey(m.grid);
+  std::vector<Corner> corners;
+  row.ours = TimeMs([&] { corners = detector.Detect(ClassifyGrid(m.grid)); }, repeats);
+  row.n_ours = corners.size();
+  cv::Mat harris;
+  row.harris = TimeMs([&] { cv::cornerHarris(grey, harris, 2, 3, 0.04); }, repeats);
+  {
+    double maxv;
+    cv::minMaxLoc(harris, nullptr, &maxv);
+    row.n_harris = static_cast<size_t>(cv::countNonZero(harris > 0.01 * maxv));
+  }
+  std::vector<cv::Point2f> shi;
+  row.shi = TimeMs([&] { cv::goodFeaturesToTrack(grey, shi, 5000, 0.01, 3); }, repeats);
+  row.n_shi = shi.size();
+  std::vector<cv::KeyPoint> fast;
+  cv::Ptr<cv::ORB> orb = cv::ORB::create(5000);
+  row.fast = TimeMs([&] { orb->detect(grey, fast); }, repeats);
+  row.n_fast = fast.size();
+  // Table 2: describing the same number of points with each descriptor.
+  std::vector<cv::KeyPoint> kps;
+  for (const Corner& c : corners)
+    kps.emplace_back(cv::Point2f(c.x, c.y), 31.f, c.orientation * 180 / M_PI);
+  std::vector<Descriptor> desc;
+  row.desc_ours = TimeMs([&] { desc = descriptor.DescribeAll(cg, corners); }, repeats);
+  cv::Mat d;
+  row.desc_orb = TimeMs(
+      [&] {
+        std::vector<cv::KeyPoint> k = kps;
+        orb->compute(grey, k, d);
+      },
+      repeats);
+  cv::Ptr<cv::SIFT> sift = cv::SIFT::create();
+  row.desc_sift = TimeMs(
+      [&] {
+        std::vector<cv::KeyPoint> k = kps;
+        for (auto& p : k) p.size = 8.f;
+        sift->compute(grey, k, d);
+      },
+      repeats);
+  return row;
+}
+
+void PrintTables(const std::vector<SourceMap>& maps, int repeats) {
   std::printf(
       "\nTable 1: corner detection on whole maps (median CPU ms over %d runs; points found)\n",
       repeats);
   std::printf("%-20s %11s %16s %16s %16s %16s\n", "map", "size", "ours", "Harris", "Shi-Tomasi",
               "FAST(ORB)");
-  struct Row {
-    std::string name;
-    double ours, harris, shi, fast, desc_ours, desc_orb, desc_sift;
-    size_t n_ours, n_harris, n_shi, n_fast;
-  };
-  std::vector<Row> rows;
-  const CornerDetector detector{CornerDetectorOptions()};
-  const CylindricalDescriptor descriptor{CylindricalDescriptorOptions()};
-  for (const SourceMap& m : maps) {
-    Row row;
-    row.name = m.name;
-    const ClassifiedGrid cg = ClassifyGrid(m.grid);
-    const cv::Mat grey = ToGrey(m.grid);
-    std::vector<Corner> corners;
-    row.ours = TimeMs([&] { corners = detector.Detect(ClassifyGrid(m.grid)); }, repeats);
-    row.n_ours = corners.size();
-    cv::Mat harris;
-    row.harris = TimeMs([&] { cv::cornerHarris(grey, harris, 2, 3, 0.04); }, repeats);
-    {
-      double maxv;
-      cv::minMaxLoc(harris, nullptr, &maxv);
-      row.n_harris = static_cast<size_t>(cv::countNonZero(harris > 0.01 * maxv));
-    }
-    std::vector<cv::Point2f> shi;
-    row.shi = TimeMs([&] { cv::goodFeaturesToTrack(grey, shi, 5000, 0.01, 3); }, repeats);
-    row.n_shi = shi.size();
-    std::vector<cv::KeyPoint> fast;
-    cv::Ptr<cv::ORB> orb = cv::ORB::create(5000);
-    row.fast = TimeMs([&] { orb->detect(grey, fast); }, repeats);
-    row.n_fast = fast.size();
-    // Table 2: describing the same number of points with each descriptor.
-    std::vector<cv::KeyPoint> kps;
-    for (const Corner& c : corners)
-      kps.emplace_back(cv::Point2f(c.x, c.y), 31.f, c.orientation * 180 / M_PI);
-    std::vector<Descriptor> desc;
-    row.desc_ours = TimeMs([&] { desc = descriptor.DescribeAll(cg, corners); }, repeats);
-    cv::Mat d;
-    row.desc_orb = TimeMs(
-        [&] {
-          std::vector<cv::KeyPoint> k = kps;
-          orb->compute(grey, k, d);
-        },
-        repeats);
-    cv::Ptr<cv::SIFT> sift = cv::SIFT::create();
-    row.desc_sift = TimeMs(
-        [&] {
-          std::vector<cv::KeyPoint> k = kps;
-          for (auto& p : k) p.size = 8.f;
-          sift->compute(grey, k, d);
-        },
-        repeats);
-    rows.push_back(row);
-  }
-  for (const Row& r : rows) {
-    const SourceMap* m = nullptr;
-    for (const auto& mm : maps)
-      if (mm.name == r.name) m = &mm;
+  std::vector<TableRow> rows;
+  for (const SourceMap& m : maps) rows.push_back(MeasureTableRow(m, repeats));
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const TableRow& r = rows[i];
     char size[32];
-    std::snprintf(size, sizeof(size), "%dx%d", m->grid.width(), m->grid.height());
+    std::snprintf(size, sizeof(size), "%dx%d", maps[i].grid.width(), maps[i].grid.height());
     std::printf("%-20s %11s %8.2f (%5zu) %8.2f (%5zu) %8.2f (%5zu) %8.2f (%5zu)\n", r.name.c_str(),
                 size, r.ours, r.n_ours, r.harris, r.n_harris, r.shi, r.n_shi, r.fast, r.n_fast);
   }
   std::printf("\nTable 2: describing our corners (median CPU ms over %d runs)\n", repeats);
   std::printf("%-20s %8s %12s %12s %12s\n", "map", "corners", "cylindrical", "ORB", "SIFT");
-  for (const Row& r : rows) {
+  for (const TableRow& r : rows) {
     std::printf("%-20s %8zu %12.2f %12.2f %12.2f\n", r.name.c_str(), r.n_ours, r.desc_ours,
                 r.desc_orb, r.desc_sift);
   }
