@@ -172,6 +172,103 @@ int FurthestFromChord(const std::vector<Beam>& beams, int first, int last) {
   return best;
 }
 
+// Splits the scan's usable returns into runs of neighbouring returns: beams gets the usable
+// ones, index their beam in the scan, pending the runs [first, last] into beams.
+void CollectRuns(const LaserScan& scan, const std::vector<char>& skip,
+                 const ScanLineSmootherOptions& o, const BeamDirections& directions,
+                 std::vector<Beam>* beams, std::vector<int>* index,
+                 std::vector<std::pair<int, int>>* pending) {
+  beams->clear();
+  index->clear();
+  pending->clear();
+  const int n = static_cast<int>(scan.ranges.size());
+  int run_start = 0;
+  for (int i = 0; i < n; ++i) {
+    const float r = scan.ranges[i];
+    const bool usable = (skip.empty() || !skip[i]) && IsReturn(scan, r);
+    if (!usable) {
+      if (static_cast<int>(beams->size()) > run_start) {
+        pending->emplace_back(run_start, static_cast<int>(beams->size()) - 1);
+      }
+      run_start = static_cast<int>(beams->size());
+      continue;
+    }
+    const double angle = scan.angle_min + i * static_cast<double>(scan.angle_increment);
+    const double sigma = o.range_noise_constant + o.range_noise_fraction * r;
+    const Beam beam{
+        angle, r, sigma, 1.0 / (sigma * sigma), r * directions.Cos(i), r * directions.Sin(i)};
+    if (static_cast<int>(beams->size()) > run_start &&
+        std::hypot(beam.x - beams->back().x, beam.y - beams->back().y) > o.max_point_gap) {
+      pending->emplace_back(run_start, static_cast<int>(beams->size()) - 1);
+      run_start = static_cast<int>(beams->size());
+    }
+    beams->push_back(beam);
+    index->push_back(i);
+  }
+  if (static_cast<int>(beams->size()) > run_start) {
+    pending->emplace_back(run_start, static_cast<int>(beams->size()) - 1);
+  }
+}
+
+// When one line does not explain run [first, last], queues its pieces (or drops it where no
+// split point exists) and returns true; false when the fit is one wall.
+bool SplitRun(const LineFit& fit, const std::vector<Beam>& beams, int first, int last,
+              const ScanLineSmootherOptions& o, std::vector<std::pair<int, int>>* pending) {
+  if (fit.chi2 > o.split_max_chi2) {
+    // Two walls (or more): split at the corner.
+    const int k = FurthestFromChord(beams, first, last);
+    if (k < 0) return true;
+    pending->emplace_back(first, k);
+    pending->emplace_back(k + 1, last);
+    return true;
+  }
+  if (fit.max_window > o.split_max_window) {
+    // A kink: cut the window off where it touches an end, else cut through its middle.
+    int k = (fit.window_first + fit.window_last) / 2;
+    if (fit.window_first == first) k = fit.window_last;
+    if (fit.window_last == last) k = fit.window_first - 1;
+    if (k < first || k >= last) return true;
+    pending->emplace_back(first, k);
+    pending->emplace_back(k + 1, last);
+    return true;
+  }
+  if (fit.max_z > o.split_max_z) {
+    // One wall with a stray return: leave that return out.
+    const int k = fit.max_z_index;
+    pending->emplace_back(first, k - 1);
+    pending->emplace_back(k + 1, last);
+    return true;
+  }
+  return false;
+}
+
+LineSegment SegmentOf(const LineFit& fit, const std::vector<Beam>& beams, int first, int last) {
+  LineSegment segment;
+  segment.phi = NormalizeAngle(fit.phi);
+  segment.c = fit.c;
+  segment.information = fit.information;
+  segment.first = Eigen::Vector2d(beams[first].x, beams[first].y);
+  segment.last = Eigen::Vector2d(beams[last].x, beams[last].y);
+  segment.points = last - first + 1;
+  return segment;
+}
+
+// Moves the returns of run [first, last] onto the fitted line, except end_guard returns at
+// either end (they may belong to the next wall round a corner); returns how many moved.
+int SmoothOntoLine(const LineFit& fit, const std::vector<Beam>& beams,
+                   const std::vector<int>& index, int first, int last,
+                   const ScanLineSmootherOptions& o, float range_max, std::vector<float>* ranges) {
+  int smoothed_beams = 0;
+  for (int i = first + o.end_guard; i <= last - o.end_guard; ++i) {
+    const double cosine = std::cos(fit.phi - beams[i].angle);
+    const double smoothed = fit.c / cosine;
+    if (cosine < o.min_incidence_cos || !(smoothed < range_max)) continue;
+    (*ranges)[index[i]] = static_cast<float>(smoothed);
+    ++smoothed_beams;
+  }
+  return smoothed_beams;
+}
+
 }  // namespace
 
 ScanLineSmootherStats ScanLineSmoother::Smooth(const LaserScan& scan, const std::vector<char>& skip,
@@ -183,93 +280,22 @@ ScanLineSmootherStats ScanLineSmoother::Smooth(const LaserScan& scan, const std:
   const int n = static_cast<int>(scan.ranges.size());
   if (!o.enabled || (!skip.empty() && static_cast<int>(skip.size()) != n)) return stats;
 
-  // Runs of neighbouring returns; beams holds only the usable ones, index their beam.
-  std::vector<Beam>& beams = beams_;
-  std::vector<int>& index = index_;
-  std::vector<std::pair<int, int>>& pending = pending_;
-  beams.clear();
-  index.clear();
-  pending.clear();
   directions_.Update(scan);
-  int run_start = 0;
-  for (int i = 0; i < n; ++i) {
-    const float r = scan.ranges[i];
-    const bool usable = (skip.empty() || !skip[i]) && IsReturn(scan, r);
-    if (!usable) {
-      if (static_cast<int>(beams.size()) > run_start) {
-        pending.emplace_back(run_start, static_cast<int>(beams.size()) - 1);
-      }
-      run_start = static_cast<int>(beams.size());
-      continue;
-    }
-    const double angle = scan.angle_min + i * static_cast<double>(scan.angle_increment);
-    const double sigma = o.range_noise_constant + o.range_noise_fraction * r;
-    const Beam beam{
-        angle, r, sigma, 1.0 / (sigma * sigma), r * directions_.Cos(i), r * directions_.Sin(i)};
-    if (static_cast<int>(beams.size()) > run_start &&
-        std::hypot(beam.x - beams.back().x, beam.y - beams.back().y) > o.max_point_gap) {
-      pending.emplace_back(run_start, static_cast<int>(beams.size()) - 1);
-      run_start = static_cast<int>(beams.size());
-    }
-    beams.push_back(beam);
-    index.push_back(i);
-  }
-  if (static_cast<int>(beams.size()) > run_start) {
-    pending.emplace_back(run_start, static_cast<int>(beams.size()) - 1);
-  }
-
-  std::vector<double>& prefix_sums = prefix_sums_;
-  while (!pending.empty()) {
-    const auto [first, last] = pending.back();
-    pending.pop_back();
+  CollectRuns(scan, skip, o, directions_, &beams_, &index_, &pending_);
+  while (!pending_.empty()) {
+    const auto [first, last] = pending_.back();
+    pending_.pop_back();
     if (last - first + 1 < o.min_points) continue;
-    if (std::hypot(beams[last].x - beams[first].x, beams[last].y - beams[first].y) < o.min_length) {
+    if (std::hypot(beams_[last].x - beams_[first].x, beams_[last].y - beams_[first].y) <
+        o.min_length) {
       continue;
     }
-    const LineFit fit = FitLine(beams, first, last, o, &prefix_sums);
-    if (!fit.ok) continue;
-    if (fit.chi2 > o.split_max_chi2) {
-      // Two walls (or more): split at the corner.
-      const int k = FurthestFromChord(beams, first, last);
-      if (k < 0) continue;
-      pending.emplace_back(first, k);
-      pending.emplace_back(k + 1, last);
-      continue;
-    }
-    if (fit.max_window > o.split_max_window) {
-      // A kink: cut the window off where it touches an end, else cut through its middle.
-      int k = (fit.window_first + fit.window_last) / 2;
-      if (fit.window_first == first) k = fit.window_last;
-      if (fit.window_last == last) k = fit.window_first - 1;
-      if (k < first || k >= last) continue;
-      pending.emplace_back(first, k);
-      pending.emplace_back(k + 1, last);
-      continue;
-    }
-    if (fit.max_z > o.split_max_z) {
-      // One wall with a stray return: leave that return out.
-      const int k = fit.max_z_index;
-      pending.emplace_back(first, k - 1);
-      pending.emplace_back(k + 1, last);
-      continue;
-    }
+    const LineFit fit = FitLine(beams_, first, last, o, &prefix_sums_);
+    if (!fit.ok || SplitRun(fit, beams_, first, last, o, &pending_)) continue;
     ++stats.segments;
-    LineSegment segment;
-    segment.phi = NormalizeAngle(fit.phi);
-    segment.c = fit.c;
-    segment.information = fit.information;
-    segment.first = Eigen::Vector2d(beams[first].x, beams[first].y);
-    segment.last = Eigen::Vector2d(beams[last].x, beams[last].y);
-    segment.points = last - first + 1;
-    segments_.push_back(segment);
-    // The returns at either end may belong to the next wall round a corner.
-    for (int i = first + o.end_guard; i <= last - o.end_guard; ++i) {
-      const double cosine = std::cos(fit.phi - beams[i].angle);
-      const double smoothed = fit.c / cosine;
-      if (cosine < o.min_incidence_cos || !(smoothed < scan.range_max)) continue;
-      (*ranges)[index[i]] = static_cast<float>(smoothed);
-      ++stats.smoothed_beams;
-    }
+    segments_.push_back(SegmentOf(fit, beams_, first, last));
+    stats.smoothed_beams +=
+        SmoothOntoLine(fit, beams_, index_, first, last, o, scan.range_max, ranges);
   }
   return stats;
 }
