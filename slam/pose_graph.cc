@@ -2,8 +2,11 @@
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace mrslam {
 namespace slam {
@@ -56,6 +59,94 @@ LineLinearisation LineariseLine(const Rigid2& pose, const GraphLine& line,
 
 double CauchyWeight(double squared, double scale) {
   return 1.0 / (1.0 + squared / (scale * scale));
+}
+
+// Adds each pose constraint's Gauss-Newton terms to the gradient and the Hessian's triplets
+// (node 0 is fixed: variable index -1).
+void AddConstraintTerms(const std::vector<PoseConstraint>& constraints,
+                        const std::vector<Rigid2>& poses, double robust_scale,
+                        Eigen::VectorXd* gradient, std::vector<Eigen::Triplet<double>>* triplets) {
+  for (const PoseConstraint& c : constraints) {
+    const Linearisation l = Linearise(poses[c.from], poses[c.to], c.relative);
+    double weight = 1.0;
+    if (c.robust) {
+      weight = CauchyWeight(std::max(0.0, l.error.dot(c.information * l.error)), robust_scale);
+    }
+    const Eigen::Matrix3d information = weight * c.information;
+    const int index[2] = {c.from - 1, c.to - 1};
+    const Eigen::Matrix3d* jacobian[2] = {&l.d_from, &l.d_to};
+    for (int a = 0; a < 2; ++a) {
+      if (index[a] < 0) continue;
+      gradient->segment<3>(3 * index[a]) += jacobian[a]->transpose() * information * l.error;
+      for (int b = 0; b < 2; ++b) {
+        if (index[b] < 0) continue;
+        const Eigen::Matrix3d block = jacobian[a]->transpose() * information * *jacobian[b];
+        for (int r = 0; r < 3; ++r) {
+          for (int col = 0; col < 3; ++col) {
+            triplets->emplace_back(3 * index[a] + r, 3 * index[b] + col, block(r, col));
+          }
+        }
+      }
+    }
+  }
+}
+
+// Adds each line observation's Cauchy-robust terms; the line's variables start at line_base.
+void AddLineObservationTerms(const std::vector<LineObservation>& observations,
+                             const std::vector<Rigid2>& poses, const std::vector<GraphLine>& lines,
+                             int line_base, double robust_scale, Eigen::VectorXd* gradient,
+                             std::vector<Eigen::Triplet<double>>* triplets) {
+  for (const LineObservation& o : observations) {
+    const LineLinearisation l = LineariseLine(poses[o.node], lines[o.line], o);
+    const double weight =
+        CauchyWeight(std::max(0.0, l.error.dot(o.information * l.error)), robust_scale);
+    const Eigen::Matrix2d information = weight * o.information;
+    const int pose_index = 3 * (o.node - 1), line_index = line_base + 2 * o.line;
+    const Eigen::Matrix<double, 3, 2> pose_t_information = l.d_pose.transpose() * information;
+    const Eigen::Matrix2d line_t_information = l.d_line.transpose() * information;
+    gradient->segment<2>(line_index) += line_t_information * l.error;
+    const Eigen::Matrix2d line_line = line_t_information * l.d_line;
+    for (int r = 0; r < 2; ++r) {
+      for (int col = 0; col < 2; ++col) {
+        triplets->emplace_back(line_index + r, line_index + col, line_line(r, col));
+      }
+    }
+    if (o.node == 0) continue;
+    gradient->segment<3>(pose_index) += pose_t_information * l.error;
+    const Eigen::Matrix3d pose_pose = pose_t_information * l.d_pose;
+    const Eigen::Matrix<double, 3, 2> pose_line = pose_t_information * l.d_line;
+    for (int r = 0; r < 3; ++r) {
+      for (int col = 0; col < 3; ++col) {
+        triplets->emplace_back(pose_index + r, pose_index + col, pose_pose(r, col));
+      }
+      for (int col = 0; col < 2; ++col) {
+        triplets->emplace_back(pose_index + r, line_index + col, pose_line(r, col));
+        triplets->emplace_back(line_index + col, pose_index + r, pose_line(r, col));
+      }
+    }
+  }
+}
+
+// Moves nodes 1.. and the lines by the step; returns the largest (translation, angle) moved,
+// which decide convergence.
+std::pair<double, double> ApplyStep(const Eigen::VectorXd& step, int line_base,
+                                    std::vector<Rigid2>* poses, std::vector<GraphLine>* lines) {
+  double max_translation = 0.0, max_angle = 0.0;
+  const int n = static_cast<int>(poses->size()) - 1;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d s = step.segment<3>(3 * i);
+    Rigid2& pose = (*poses)[i + 1];
+    pose = Rigid2(pose.translation() + s.head<2>(), pose.angle() + s.z());
+    max_translation = std::max(max_translation, s.head<2>().norm());
+    max_angle = std::max(max_angle, std::abs(s.z()));
+  }
+  const int num_lines = static_cast<int>(lines->size());
+  for (int k = 0; k < num_lines; ++k) {
+    const Eigen::Vector2d s = step.segment<2>(line_base + 2 * k);
+    (*lines)[k].phi = NormalizeAngle((*lines)[k].phi + s.x());
+    (*lines)[k].c += s.y();
+  }
+  return {max_translation, max_angle};
 }
 
 }  // namespace
@@ -130,59 +221,9 @@ PoseGraphSummary PoseGraph::Optimize() {
   for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
     triplets.clear();
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(size);
-    for (const PoseConstraint& c : constraints_) {
-      const Linearisation l = Linearise(poses_[c.from], poses_[c.to], c.relative);
-      double weight = 1.0;
-      if (c.robust) {
-        weight = CauchyWeight(std::max(0.0, l.error.dot(c.information * l.error)),
-                              options_.robust_scale);
-      }
-      const Eigen::Matrix3d information = weight * c.information;
-      const int index[2] = {c.from - 1, c.to - 1};
-      const Eigen::Matrix3d* jacobian[2] = {&l.d_from, &l.d_to};
-      for (int a = 0; a < 2; ++a) {
-        if (index[a] < 0) continue;
-        gradient.segment<3>(3 * index[a]) += jacobian[a]->transpose() * information * l.error;
-        for (int b = 0; b < 2; ++b) {
-          if (index[b] < 0) continue;
-          const Eigen::Matrix3d block = jacobian[a]->transpose() * information * *jacobian[b];
-          for (int r = 0; r < 3; ++r) {
-            for (int col = 0; col < 3; ++col) {
-              triplets.emplace_back(3 * index[a] + r, 3 * index[b] + col, block(r, col));
-            }
-          }
-        }
-      }
-    }
-    for (const LineObservation& o : line_observations_) {
-      const LineLinearisation l = LineariseLine(poses_[o.node], lines_[o.line], o);
-      const double weight =
-          CauchyWeight(std::max(0.0, l.error.dot(o.information * l.error)), options_.robust_scale);
-      const Eigen::Matrix2d information = weight * o.information;
-      const int pose_index = 3 * (o.node - 1), line_index = line_base + 2 * o.line;
-      const Eigen::Matrix<double, 3, 2> pose_t_information = l.d_pose.transpose() * information;
-      const Eigen::Matrix2d line_t_information = l.d_line.transpose() * information;
-      gradient.segment<2>(line_index) += line_t_information * l.error;
-      const Eigen::Matrix2d line_line = line_t_information * l.d_line;
-      for (int r = 0; r < 2; ++r) {
-        for (int col = 0; col < 2; ++col) {
-          triplets.emplace_back(line_index + r, line_index + col, line_line(r, col));
-        }
-      }
-      if (o.node == 0) continue;
-      gradient.segment<3>(pose_index) += pose_t_information * l.error;
-      const Eigen::Matrix3d pose_pose = pose_t_information * l.d_pose;
-      const Eigen::Matrix<double, 3, 2> pose_line = pose_t_information * l.d_line;
-      for (int r = 0; r < 3; ++r) {
-        for (int col = 0; col < 3; ++col) {
-          triplets.emplace_back(pose_index + r, pose_index + col, pose_pose(r, col));
-        }
-        for (int col = 0; col < 2; ++col) {
-          triplets.emplace_back(pose_index + r, line_index + col, pose_line(r, col));
-          triplets.emplace_back(line_index + col, pose_index + r, pose_line(r, col));
-        }
-      }
-    }
+    AddConstraintTerms(constraints_, poses_, options_.robust_scale, &gradient, &triplets);
+    AddLineObservationTerms(line_observations_, poses_, lines_, line_base, options_.robust_scale,
+                            &gradient, &triplets);
     // A tiny damping keeps a node that no constraint reaches solvable.
     for (int i = 0; i < size; ++i) triplets.emplace_back(i, i, 1e-9);
     Eigen::SparseMatrix<double> hessian(size, size);
@@ -192,19 +233,7 @@ PoseGraphSummary PoseGraph::Optimize() {
     if (solver.info() != Eigen::Success) break;
     const Eigen::VectorXd step = solver.solve(-gradient);
     if (!step.allFinite()) break;
-    double max_translation = 0.0, max_angle = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector3d s = step.segment<3>(3 * i);
-      Rigid2& pose = poses_[i + 1];
-      pose = Rigid2(pose.translation() + s.head<2>(), pose.angle() + s.z());
-      max_translation = std::max(max_translation, s.head<2>().norm());
-      max_angle = std::max(max_angle, std::abs(s.z()));
-    }
-    for (int k = 0; k < num_lines(); ++k) {
-      const Eigen::Vector2d s = step.segment<2>(line_base + 2 * k);
-      lines_[k].phi = NormalizeAngle(lines_[k].phi + s.x());
-      lines_[k].c += s.y();
-    }
+    const auto [max_translation, max_angle] = ApplyStep(step, line_base, &poses_, &lines_);
     summary.iterations = iteration + 1;
     if (max_translation < options_.min_translation_step && max_angle < options_.min_angle_step) {
       break;
