@@ -40,6 +40,23 @@ const char* const kTuningMaps[] = {"intel_lab", "mit_building31", "ut_gdc3"};
 const char* const kValidationMaps[] = {"mit_stata_basement", "ut_gdc2", "willow_2010",
                                        "willow_full_stage", "izs_campus"};
 
+// The map each listed folder stands for (its PROVENANCE.md). A folder may hold more than one:
+// ut_gdc3's re-mapped 3ne and ut_gdc2's raw original are used by the real pairs alone.
+struct PrimaryMap {
+  const char* folder;
+  const char* file;
+};
+const PrimaryMap kPrimaryMaps[] = {
+    {"intel_lab", "intel.yaml"},
+    {"mit_building31", "building_31.yaml"},
+    {"ut_gdc3", "3.yaml"},
+    {"mit_stata_basement", "stata_basement.yaml"},
+    {"ut_gdc2", "2.yaml"},
+    {"willow_2010", "willow-2010-02-18-0.10.yaml"},
+    {"willow_full_stage", "willow-full.pgm"},
+    {"izs_campus", "map.yaml"},
+};
+
 enum class Half { kTuning, kValidation, kMixed };
 const char* HalfName(Half h) {
   return h == Half::kTuning ? "tuning" : (h == Half::kValidation ? "validation" : "mixed");
@@ -79,6 +96,28 @@ struct BenchPair {
   bool real = false;  // a window pair of a real re-mapped pair
 };
 
+// The map file of a folder: the one kPrimaryMaps names, else its only yaml, else its only
+// image. Empty (with the reason on stderr) when an unlisted folder holds several maps.
+fs::path MapFileOf(const fs::path& folder) {
+  const std::string name = folder.filename().string();
+  for (const PrimaryMap& primary : kPrimaryMaps) {
+    if (name == primary.folder) return folder / primary.file;
+  }
+  std::vector<fs::path> yamls, images;
+  for (const auto& f : fs::directory_iterator(folder)) {
+    const fs::path ext = f.path().extension();
+    if (ext == ".yaml") yamls.push_back(f.path());
+    if (ext == ".pgm" || ext == ".png") images.push_back(f.path());
+  }
+  const std::vector<fs::path>& maps = yamls.empty() ? images : yamls;
+  if (maps.size() == 1) return maps.front();
+  if (maps.size() > 1) {
+    std::cerr << "skipping " << folder << ": " << maps.size()
+              << " maps and none named in kPrimaryMaps\n";
+  }
+  return {};
+}
+
 std::vector<SourceMap> LoadMaps(const std::string& dir) {
   std::vector<SourceMap> maps;
   std::vector<fs::path> folders;
@@ -87,18 +126,7 @@ std::vector<SourceMap> LoadMaps(const std::string& dir) {
   }
   std::sort(folders.begin(), folders.end());
   for (const fs::path& folder : folders) {
-    std::vector<fs::path> files;
-    for (const auto& f : fs::directory_iterator(folder)) files.push_back(f.path());
-    std::sort(files.begin(), files.end());
-    fs::path chosen;
-    for (const fs::path& f : files) {
-      if (f.extension() == ".yaml") chosen = f;
-    }
-    if (chosen.empty()) {
-      for (const fs::path& f : files) {
-        if (f.extension() == ".pgm" || f.extension() == ".png") chosen = f;
-      }
-    }
+    const fs::path chosen = MapFileOf(folder);
     if (chosen.empty()) continue;
     try {
       SourceMap m;
