@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace mrslam {
 namespace slam {
@@ -15,37 +16,19 @@ struct Candidate {
   double angle = 0.0;
 };
 
-}  // namespace
-
-LoopCloser::LoopCloser(const LoopClosureOptions& options, const ScanMatcherOptions& matcher_options)
-    : options_(options), refiner_(matcher_options) {
-  if (!(options.linear_window >= 0.0) || !(options.angular_window >= 0.0) ||
-      !(options.angular_step > 0.0) || options.max_search_points < 1 || options.every_n_nodes < 1 ||
-      options.min_node_gap < 1 || options.search_level < 0) {
-    throw std::invalid_argument("LoopClosureOptions: windows >= 0, steps and counts > 0");
-  }
-}
-
-std::optional<LoopMatch> LoopCloser::Match(const MultiResolutionMap& submap,
-                                           const std::vector<Eigen::Vector2d>& points,
-                                           const Rigid2& initial) const {
-  if (points.empty() || submap.empty()) return std::nullopt;
-  const LogOddsGrid& grid = submap.level(std::min(options_.search_level, submap.num_levels() - 1));
+// Every candidate's score, per (angle, cell offset) over the windows around `initial`, so
+// that the runner-up far from the best can be found afterwards.
+std::vector<Candidate> ScoreCandidates(const LogOddsGrid& grid,
+                                       const std::vector<Eigen::Vector2d>& sparse,
+                                       const Rigid2& initial, const LoopClosureOptions& options) {
   const double inv = 1.0 / grid.resolution();
-  const size_t stride =
-      std::max<size_t>(1, points.size() / static_cast<size_t>(options_.max_search_points));
-  std::vector<Eigen::Vector2d> sparse;
-  for (size_t i = 0; i < points.size(); i += stride) sparse.push_back(points[i]);
-
-  // Every candidate's score is kept per (angle, cell offset), so that the runner-up far from
-  // the best can be found afterwards.
-  const int linear_steps = static_cast<int>(std::ceil(options_.linear_window * inv));
+  const int linear_steps = static_cast<int>(std::ceil(options.linear_window * inv));
   const int angular_steps =
-      static_cast<int>(std::ceil(options_.angular_window / options_.angular_step));
+      static_cast<int>(std::ceil(options.angular_window / options.angular_step));
   std::vector<Candidate> candidates;
   std::vector<Eigen::Vector2i> cells(sparse.size());
   for (int a = -angular_steps; a <= angular_steps; ++a) {
-    const double angle = initial.angle() + a * options_.angular_step;
+    const double angle = initial.angle() + a * options.angular_step;
     const Rigid2 rotated(initial.translation(), angle);
     for (size_t i = 0; i < sparse.size(); ++i) {
       const Eigen::Vector2d p = rotated * sparse[i];
@@ -64,32 +47,33 @@ std::optional<LoopMatch> LoopCloser::Match(const MultiResolutionMap& submap,
       }
     }
   }
-  const auto best =
-      std::max_element(candidates.begin(), candidates.end(),
-                       [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+  return candidates;
+}
+
+// The best score among the candidates further than ambiguity_distance from `best`.
+double RunnerUpScore(const std::vector<Candidate>& candidates, const Candidate& best,
+                     double ambiguity_distance) {
   double runner_up = 0.0;
   for (const Candidate& c : candidates) {
-    if ((c.offset - best->offset).norm() > options_.ambiguity_distance) {
+    if ((c.offset - best.offset).norm() > ambiguity_distance) {
       runner_up = std::max(runner_up, c.score);
     }
   }
-  if (best->score < options_.min_ambiguity_ratio * runner_up) return std::nullopt;
+  return runner_up;
+}
 
-  const Rigid2 start(initial.translation() + best->offset, best->angle);
-  const ScanMatchResult refined =
-      refiner_.Match(submap, points, start, start, Eigen::Vector3d::Zero());
-  LoopMatch match;
-  match.pose = refined.pose;
-  match.covariance = refined.covariance;
-  match.search_score = best->score;
-  // Unweighted mean probability at the returns that fall on known cells of the finest level
-  // (the matcher's residual weighs near returns more; new ground is no evidence either way).
+// Unweighted mean probability at the returns that fall on known cells of the finest level
+// (the matcher's residual weighs near returns more; new ground is no evidence either way);
+// sets match's score and inside_fraction.
+void ScoreOnFinestLevel(const MultiResolutionMap& submap,
+                        const std::vector<Eigen::Vector2d>& points, const Rigid2& pose,
+                        LoopMatch* match) {
   const LogOddsGrid& finest = submap.level(0);
   const double finest_inv = 1.0 / finest.resolution();
   double sum = 0.0;
   int inside = 0;
   for (const Eigen::Vector2d& p : points) {
-    const Eigen::Vector2d q = refined.pose * p;
+    const Eigen::Vector2d q = pose * p;
     double value, du, dv;
     const int cx = static_cast<int>(std::floor(q.x() * finest_inv));
     const int cy = static_cast<int>(std::floor(q.y() * finest_inv));
@@ -99,8 +83,46 @@ std::optional<LoopMatch> LoopCloser::Match(const MultiResolutionMap& submap,
       ++inside;
     }
   }
-  match.inside_fraction = static_cast<double>(inside) / points.size();
-  match.score = inside > 0 ? sum / inside : 0.0;
+  match->inside_fraction = static_cast<double>(inside) / points.size();
+  match->score = inside > 0 ? sum / inside : 0.0;
+}
+
+}  // namespace
+
+LoopCloser::LoopCloser(const LoopClosureOptions& options, const ScanMatcherOptions& matcher_options)
+    : options_(options), refiner_(matcher_options) {
+  if (!(options.linear_window >= 0.0) || !(options.angular_window >= 0.0) ||
+      !(options.angular_step > 0.0) || options.max_search_points < 1 || options.every_n_nodes < 1 ||
+      options.min_node_gap < 1 || options.search_level < 0) {
+    throw std::invalid_argument("LoopClosureOptions: windows >= 0, steps and counts > 0");
+  }
+}
+
+std::optional<LoopMatch> LoopCloser::Match(const MultiResolutionMap& submap,
+                                           const std::vector<Eigen::Vector2d>& points,
+                                           const Rigid2& initial) const {
+  if (points.empty() || submap.empty()) return std::nullopt;
+  const LogOddsGrid& grid = submap.level(std::min(options_.search_level, submap.num_levels() - 1));
+  const size_t stride =
+      std::max<size_t>(1, points.size() / static_cast<size_t>(options_.max_search_points));
+  std::vector<Eigen::Vector2d> sparse;
+  for (size_t i = 0; i < points.size(); i += stride) sparse.push_back(points[i]);
+
+  const std::vector<Candidate> candidates = ScoreCandidates(grid, sparse, initial, options_);
+  const auto best =
+      std::max_element(candidates.begin(), candidates.end(),
+                       [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+  const double runner_up = RunnerUpScore(candidates, *best, options_.ambiguity_distance);
+  if (best->score < options_.min_ambiguity_ratio * runner_up) return std::nullopt;
+
+  const Rigid2 start(initial.translation() + best->offset, best->angle);
+  const ScanMatchResult refined =
+      refiner_.Match(submap, points, start, start, Eigen::Vector3d::Zero());
+  LoopMatch match;
+  match.pose = refined.pose;
+  match.covariance = refined.covariance;
+  match.search_score = best->score;
+  ScoreOnFinestLevel(submap, points, refined.pose, &match);
   const Rigid2 shift = start.inverse() * refined.pose;
   if (!refined.pose.translation().allFinite() ||
       shift.translation().norm() > 2.0 * grid.resolution() ||
