@@ -31,6 +31,27 @@ Eigen::Matrix3d RotateCovariance(const Eigen::Matrix3d& covariance, double angle
   return rotation * covariance * rotation.transpose();
 }
 
+// The matcher's prior from odometry: its standard deviations grow with the motion, scaled
+// by the scan residual's variance so that the two terms weigh alike.
+Eigen::Vector3d OdometryPriorInformation(const SlamOptions& options, const Rigid2& delta) {
+  const double t = options.odometry_min_translation_stddev +
+                   options.odometry_translation_fraction * delta.translation().norm();
+  const double a = options.odometry_min_rotation_stddev +
+                   options.odometry_rotation_fraction * std::abs(delta.angle());
+  return options.scan_residual_variance *
+         Eigen::Vector3d(1.0 / (t * t), 1.0 / (t * t), 1.0 / (a * a));
+}
+
+// A match that moved the prediction beyond the limits is likelier a wrong local minimum than
+// the odometry being that far off.
+bool IsImplausibleMatch(const SlamOptions& options, const Rigid2& predicted,
+                        const Rigid2& matched) {
+  const Rigid2 correction = predicted.inverse() * matched;
+  return correction.translation().norm() > options.max_correction_distance ||
+         std::abs(correction.angle()) > options.max_correction_angle ||
+         !matched.translation().allFinite();
+}
+
 }  // namespace
 
 double SlamProcessor::ScaleEstimate::value() const {
@@ -425,21 +446,11 @@ ScanOutcome SlamProcessor::ProcessScan(const LaserScan& scan) {
   }
 
   Eigen::Vector3d prior_information = Eigen::Vector3d::Zero();
-  if (have_odometry) {
-    const double t = options_.odometry_min_translation_stddev +
-                     options_.odometry_translation_fraction * delta.translation().norm();
-    const double a = options_.odometry_min_rotation_stddev +
-                     options_.odometry_rotation_fraction * std::abs(delta.angle());
-    prior_information = options_.scan_residual_variance *
-                        Eigen::Vector3d(1.0 / (t * t), 1.0 / (t * t), 1.0 / (a * a));
-  }
+  if (have_odometry) prior_information = OdometryPriorInformation(options_, delta);
   const ScanMatchResult match =
       matcher_.Match(map_, hits_robot_, predicted, predicted, prior_information);
   ++counters_.matched;
-  const Rigid2 correction = predicted.inverse() * match.pose;
-  if (correction.translation().norm() > options_.max_correction_distance ||
-      std::abs(correction.angle()) > options_.max_correction_angle ||
-      !match.pose.translation().allFinite()) {
+  if (IsImplausibleMatch(options_, predicted, match.pose)) {
     ++counters_.rejected_matches;
     pose_.pose = predicted;
     pose_.covariance += CovarianceFromOdometry(delta);
