@@ -65,6 +65,59 @@ Eigen::Vector3d ToPrior(const Eigen::Vector3d& prior, const Eigen::Vector3d& pos
                          NormalizeAngle(prior.z() - pose.z()));
 }
 
+// Gauss-Newton on one level with the prior, until the step is below the minimum steps.
+void GaussNewtonOnLevel(const LogOddsGrid& grid, const std::vector<Eigen::Vector2d>& points,
+                        const ScanMatcherOptions& o, int iterations,
+                        const Eigen::Vector3d& prior_vector,
+                        const Eigen::Vector3d& prior_information, Eigen::Vector3d* pose,
+                        NormalEquations* equations) {
+  for (int it = 0; it < iterations; ++it) {
+    Accumulate(grid, points, o.range_weight_scale, pose->x(), pose->y(), pose->z(), equations);
+    Eigen::Matrix3d hessian = equations->hessian;
+    Eigen::Vector3d gradient = equations->gradient;
+    // Prior: information * (prior - pose), with the angle difference wrapped.
+    hessian.diagonal() += prior_information;
+    gradient += prior_information.cwiseProduct(ToPrior(prior_vector, *pose));
+    // A little damping keeps a scan without structure (and no prior) solvable.
+    hessian.diagonal().array() += 1e-6 * (1.0 + hessian.diagonal().array());
+    const Eigen::Vector3d step = hessian.ldlt().solve(gradient);
+    if (!step.allFinite()) break;
+    *pose += step;
+    pose->z() = NormalizeAngle(pose->z());
+    if (std::hypot(step.x(), step.y()) < o.min_translation_step &&
+        std::abs(step.z()) < o.min_angle_step) {
+      break;
+    }
+  }
+}
+
+// The result at the final pose, with the covariance from the finest level's Hessian scaled
+// by the residual and floored at the minimum standard deviations.
+ScanMatchResult ResultAt(const LogOddsGrid& finest, const std::vector<Eigen::Vector2d>& points,
+                         const ScanMatcherOptions& o, const Eigen::Vector3d& prior_information,
+                         const Eigen::Vector3d& pose, NormalEquations* equations) {
+  const double x = pose.x(), y = pose.y(), theta = pose.z();
+  Accumulate(finest, points, o.range_weight_scale, x, y, theta, equations);
+  ScanMatchResult result;
+  result.pose = Rigid2(x, y, theta);
+  result.points_used = equations->points;
+  result.mean_squared_residual =
+      equations->points > 0 ? equations->squared_residual / equations->points : 1.0;
+  Eigen::Matrix3d information = equations->hessian;
+  const double dof = std::max(1, equations->points - 3);
+  const double residual_variance = std::max(equations->squared_residual / dof, 0.01);
+  information /= residual_variance;
+  information.diagonal() += prior_information;
+  information.diagonal().array() += 1e-9;
+  result.covariance = information.ldlt().solve(Eigen::Matrix3d::Identity());
+  const double min_t2 = o.min_translation_stddev * o.min_translation_stddev;
+  const double min_a2 = o.min_angle_stddev * o.min_angle_stddev;
+  result.covariance(0, 0) = std::max(result.covariance(0, 0), min_t2);
+  result.covariance(1, 1) = std::max(result.covariance(1, 1), min_t2);
+  result.covariance(2, 2) = std::max(result.covariance(2, 2), min_a2);
+  return result;
+}
+
 }  // namespace
 
 ScanMatchResult ScanMatcher::Match(const MultiResolutionMap& map,
@@ -101,47 +154,10 @@ ScanMatchResult ScanMatcher::Match(const MultiResolutionMap& map,
         pose = start;
       }
     }
-    for (int it = 0; it < iterations; ++it) {
-      Accumulate(grid, points, options_.range_weight_scale, pose.x(), pose.y(), pose.z(),
-                 &equations);
-      Eigen::Matrix3d hessian = equations.hessian;
-      Eigen::Vector3d gradient = equations.gradient;
-      // Prior: information * (prior - pose), with the angle difference wrapped.
-      hessian.diagonal() += prior_information;
-      gradient += prior_information.cwiseProduct(ToPrior(prior_vector, pose));
-      // A little damping keeps a scan without structure (and no prior) solvable.
-      hessian.diagonal().array() += 1e-6 * (1.0 + hessian.diagonal().array());
-      const Eigen::Vector3d step = hessian.ldlt().solve(gradient);
-      if (!step.allFinite()) break;
-      pose += step;
-      pose.z() = NormalizeAngle(pose.z());
-      if (std::hypot(step.x(), step.y()) < options_.min_translation_step &&
-          std::abs(step.z()) < options_.min_angle_step) {
-        break;
-      }
-    }
+    GaussNewtonOnLevel(grid, points, options_, iterations, prior_vector, prior_information, &pose,
+                       &equations);
   }
-  const double x = pose.x(), y = pose.y(), theta = pose.z();
-  // Covariance from the finest level's Hessian at the final pose, scaled by the residual.
-  Accumulate(map.level(0), points, options_.range_weight_scale, x, y, theta, &equations);
-  ScanMatchResult result;
-  result.pose = Rigid2(x, y, theta);
-  result.points_used = equations.points;
-  result.mean_squared_residual =
-      equations.points > 0 ? equations.squared_residual / equations.points : 1.0;
-  Eigen::Matrix3d information = equations.hessian;
-  const double dof = std::max(1, equations.points - 3);
-  const double residual_variance = std::max(equations.squared_residual / dof, 0.01);
-  information /= residual_variance;
-  information.diagonal() += prior_information;
-  information.diagonal().array() += 1e-9;
-  result.covariance = information.ldlt().solve(Eigen::Matrix3d::Identity());
-  const double min_t2 = options_.min_translation_stddev * options_.min_translation_stddev;
-  const double min_a2 = options_.min_angle_stddev * options_.min_angle_stddev;
-  result.covariance(0, 0) = std::max(result.covariance(0, 0), min_t2);
-  result.covariance(1, 1) = std::max(result.covariance(1, 1), min_t2);
-  result.covariance(2, 2) = std::max(result.covariance(2, 2), min_a2);
-  return result;
+  return ResultAt(map.level(0), points, options_, prior_information, pose, &equations);
 }
 
 }  // namespace slam
