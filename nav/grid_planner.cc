@@ -166,6 +166,51 @@ float DistanceField::At(const Eigen::Vector2d& point) const {
   return At(cell.x(), cell.y());
 }
 
+namespace {
+
+// Flags the cells of the targets inside the grid; returns how many distinct cells.
+size_t MarkTargets(const GridGeometry& g, const std::vector<Eigen::Vector2d>& targets,
+                   std::vector<uint8_t>* is_target) {
+  size_t count = 0;
+  is_target->assign(g.NumCells(), 0);
+  for (const Eigen::Vector2d& t : targets) {
+    const Eigen::Vector2i c = g.CellOf(t);
+    if (!g.Contains(c.x(), c.y())) continue;
+    uint8_t& flag = (*is_target)[g.Index(c.x(), c.y())];
+    if (!flag) ++count;
+    flag = 1;
+  }
+  return count;
+}
+
+// Relaxes the 8 neighbours of a settled cell, queueing those it reaches more cheaply.
+void RelaxNeighbours(const GridGeometry& g, const Passability& pass, const QueueEntry& top,
+                     std::vector<double>* cost, MinQueue* open) {
+  const int x = static_cast<int>(top.index % g.width);
+  const int y = static_cast<int>(top.index / g.width);
+  for (int k = 0; k < 8; ++k) {
+    const int nx = x + kDx[k];
+    const int ny = y + kDy[k];
+    if (!pass.CanEnter(nx, ny) || !DiagonalAllowed(pass, x, y, kDx[k], kDy[k])) continue;
+    const size_t ni = g.Index(nx, ny);
+    const double candidate = top.priority + (k < 4 ? 1.0 : kSqrt2) * pass.Cost(nx, ny);
+    if (candidate < (*cost)[ni]) {
+      (*cost)[ni] = candidate;
+      open->push({candidate, ni});
+    }
+  }
+}
+
+// Copies the costs below `limit` (in cells) into the field, in metres.
+void StoreCosts(const std::vector<double>& cost, double limit, DistanceField* field) {
+  for (size_t i = 0; i < cost.size(); ++i) {
+    if (cost[i] < limit)
+      field->cost_m[i] = static_cast<float>(cost[i] * field->geometry.resolution);
+  }
+}
+
+}  // namespace
+
 DistanceField ComputeDistanceField(const CostMap& map, const Eigen::Vector2d& source,
                                    const GridPlannerOptions& options,
                                    const std::vector<Eigen::Vector2d>* targets) {
@@ -184,14 +229,7 @@ DistanceField ComputeDistanceField(const CostMap& map, const Eigen::Vector2d& so
   std::vector<uint8_t> is_target;
   size_t targets_left = 0;
   if (targets != nullptr) {
-    is_target.assign(g.NumCells(), 0);
-    for (const Eigen::Vector2d& t : *targets) {
-      const Eigen::Vector2i c = g.CellOf(t);
-      if (!g.Contains(c.x(), c.y())) continue;
-      uint8_t& flag = is_target[g.Index(c.x(), c.y())];
-      if (!flag) ++targets_left;
-      flag = 1;
-    }
+    targets_left = MarkTargets(g, *targets, &is_target);
     if (targets_left == 0) open = MinQueue();
   }
   while (!open.empty()) {
@@ -203,29 +241,13 @@ DistanceField ComputeDistanceField(const CostMap& map, const Eigen::Vector2d& so
       if (--targets_left == 0) {
         // Everything still queued is farther than every target: leave it at +infinity.
         field.cost_m[top.index] = static_cast<float>(top.priority * g.resolution);
-        for (size_t i = 0; i < cost.size(); ++i) {
-          if (cost[i] < top.priority) field.cost_m[i] = static_cast<float>(cost[i] * g.resolution);
-        }
+        StoreCosts(cost, top.priority, &field);
         return field;
       }
     }
-    const int x = static_cast<int>(top.index % g.width);
-    const int y = static_cast<int>(top.index / g.width);
-    for (int k = 0; k < 8; ++k) {
-      const int nx = x + kDx[k];
-      const int ny = y + kDy[k];
-      if (!pass.CanEnter(nx, ny) || !DiagonalAllowed(pass, x, y, kDx[k], kDy[k])) continue;
-      const size_t ni = g.Index(nx, ny);
-      const double candidate = top.priority + (k < 4 ? 1.0 : kSqrt2) * pass.Cost(nx, ny);
-      if (candidate < cost[ni]) {
-        cost[ni] = candidate;
-        open.push({candidate, ni});
-      }
-    }
+    RelaxNeighbours(g, pass, top, &cost, &open);
   }
-  for (size_t i = 0; i < cost.size(); ++i) {
-    if (std::isfinite(cost[i])) field.cost_m[i] = static_cast<float>(cost[i] * g.resolution);
-  }
+  StoreCosts(cost, std::numeric_limits<double>::infinity(), &field);
   return field;
 }
 
