@@ -289,6 +289,50 @@ std::vector<Order> DecideNearest(const DecisionInput& in, const DecisionOptions&
   return orders;
 }
 
+namespace {
+
+// The pending robot and candidate of the highest utility minus scaled cost (plus the bonus
+// for keeping a robot's current target); false when no pending robot reaches any candidate.
+bool BestUtilityPair(const DecisionInput& in, const DecisionOptions& o,
+                     const std::vector<int>& pending, const std::vector<double>& utility,
+                     const std::vector<int>& current, int* best_r, int* best_c) {
+  const int m = static_cast<int>(in.candidates.size());
+  *best_r = -1;
+  *best_c = -1;
+  double best_value = 0.0;
+  for (const int r : pending) {
+    for (int c = 0; c < m; ++c) {
+      if (!std::isfinite(in.cost[r][c])) continue;
+      const double value =
+          utility[c] - in.cost[r][c] / o.cost_scale_m + (c == current[r] ? o.keep_bonus : 0.0);
+      if (*best_r < 0 || value > best_value) {
+        *best_r = r;
+        *best_c = c;
+        best_value = value;
+      }
+    }
+  }
+  return *best_r >= 0;
+}
+
+Order UtilityOrder(const DecisionInput& in, int r, int c, int current, int rank) {
+  Order out;
+  out.service_rank = rank;
+  out.candidate = c;
+  if (c == current) {
+    out.kind = OrderKind::kKeep;
+    out.branch = Branch::kKeepCurrent;
+  } else {
+    out.kind = OrderKind::kAssign;
+    out.branch = current >= 0                               ? Branch::kReplacedBetter
+                 : in.robots[r].state == NavState::kStopped ? Branch::kStoppedSelf
+                                                            : Branch::kNewTarget;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<Order> DecideUtility(const DecisionInput& in, const DecisionOptions& o) {
   const int n = static_cast<int>(in.robots.size());
   const int m = static_cast<int>(in.candidates.size());
@@ -317,35 +361,11 @@ std::vector<Order> DecideUtility(const DecisionInput& in, const DecisionOptions&
   int rank = 0;
   while (!pending.empty()) {
     int best_r = -1, best_c = -1;
-    double best_value = 0.0;
-    for (const int r : pending) {
-      for (int c = 0; c < m; ++c) {
-        if (!std::isfinite(in.cost[r][c])) continue;
-        const double value =
-            utility[c] - in.cost[r][c] / o.cost_scale_m + (c == current[r] ? o.keep_bonus : 0.0);
-        if (best_r < 0 || value > best_value) {
-          best_r = r;
-          best_c = c;
-          best_value = value;
-        }
-      }
-    }
-    if (best_r < 0) {
+    if (!BestUtilityPair(in, o, pending, utility, current, &best_r, &best_c)) {
       for (const int r : pending) orders[r] = {OrderKind::kIdle, -1, Branch::kNoFrontier, rank++};
       break;
     }
-    Order& out = orders[best_r];
-    out.service_rank = rank++;
-    out.candidate = best_c;
-    if (best_c == current[best_r]) {
-      out.kind = OrderKind::kKeep;
-      out.branch = Branch::kKeepCurrent;
-    } else {
-      out.kind = OrderKind::kAssign;
-      out.branch = current[best_r] >= 0                            ? Branch::kReplacedBetter
-                   : in.robots[best_r].state == NavState::kStopped ? Branch::kStoppedSelf
-                                                                   : Branch::kNewTarget;
-    }
+    orders[best_r] = UtilityOrder(in, best_r, best_c, current[best_r], rank++);
     discount_around(best_c);
     pending.erase(std::find(pending.begin(), pending.end(), best_r));
   }
