@@ -13,6 +13,12 @@ target_include_directories(mrslam_slam PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mrslam_slam PUBLIC mrslam::common Eigen3::Eigen)
 add_library(mrslam::slam ALIAS mrslam_slam)
 
+# mrslam_slam_options: SlamOptions from a scenario's `slam:` section (slam_options_reader.h).
+add_library(mrslam_slam_options slam_options_reader.cc)
+target_include_directories(mrslam_slam_options PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(mrslam_slam_options PUBLIC mrslam::slam mrslam::options_section)
+add_library(mrslam::slam_options ALIAS mrslam_slam_options)
+
 foreach(part app bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})

@@ -11,9 +11,9 @@ namespace mrslam {
 namespace slam {
 
 struct MultiResolutionMapOptions {
-  double resolution = 0.05;  // m per cell of the finest level
-  int num_levels = 3;        // level k has resolution * 2^k; at least 3
-  LogOddsOptions log_odds;
+  double resolution = 0.05;      // m per cell of the finest level
+  int num_levels = 3;            // level k has resolution * 2^k; at least 3
+  LogOddsOptions log_odds;       // how hits and misses change a cell
   double growth_margin_m = 4.0;  // room added on a side that grows
 };
 

@@ -12,7 +12,7 @@ namespace mrslam {
 namespace slam {
 
 struct ScanLineSmootherOptions {
-  bool enabled = true;
+  bool enabled = true;  // off: every part of SLAM sees the raw ranges
   // The laser's range noise: standard deviation = constant + fraction * range.
   double range_noise_constant = 0.01;  // m
   double range_noise_fraction = 0.01;

@@ -27,7 +27,7 @@ namespace slam {
 // insertion's error; these constraints tie the new node to each older scan directly, so
 // that the errors average out instead of adding up (Karto's "nearby chains").
 struct LocalConstraintOptions {
-  bool enabled = true;
+  bool enabled = true;         // off: nodes are tied by the sequential constraint only
   double search_radius = 3.0;  // m, between the nodes' optimised poses
   int min_node_gap = 2;        // the previous node is tied by the sequential constraint
   int max_per_node = 6;        // spread evenly over the candidates' ages, oldest first
@@ -38,7 +38,7 @@ struct LocalConstraintOptions {
   // 1-16, 0.038 / 0.025 m with 2, 0.033 / 0.035 m with 4; over seeds 1-8, 0.037 / 0.030 m
   // with 1 and 0.039 / 0.036 m with 8 (the value before the smoother).
   double information_scale = 1.0;
-  ScanToScanMatcherOptions matcher = MatcherForSmoothedScans();
+  ScanToScanMatcherOptions matcher = MatcherForSmoothedScans();  // the scan-to-scan matcher
 
   // The line smoother (SlamOptions::line_smoother) has already put wall returns on their
   // lines; fitting the rest (corners, clutter) to local lines only bends them. Over seeds
@@ -51,9 +51,11 @@ struct LocalConstraintOptions {
   }
 };
 
+// Every field can be set from a scenario's `slam:` section under its own name, nested
+// structs as nested mappings (slam/slam_options_reader.h).
 struct SlamOptions {
-  MultiResolutionMapOptions map;
-  ScanMatcherOptions matcher;
+  MultiResolutionMapOptions map;  // the map's resolution, levels and log-odds model
+  ScanMatcherOptions matcher;     // the front end's scan-to-map matcher
   // Map updates are gated on motion since the last update (Hector: 0.4 m, 0.9 rad; its
   // launch file 0.06 rad). Each insertion adds that pose's error to the map: on the
   // benchmarks 0.3 m / 0.15 rad gave the least drift (0.1 m / 0.06 rad: 40% more).
@@ -121,12 +123,12 @@ struct SlamOptions {
   // After an optimisation that moves a node by more than rebuild_min_translation or
   // rebuild_min_angle, the map is rebuilt from every node at its optimised pose and the
   // current pose follows the newest node's correction. Node 0 stays the map origin.
-  LoopClosureOptions loop_closure;
-  LocalConstraintOptions local_constraints;
+  LoopClosureOptions loop_closure;           // its `enabled` turns the pose graph off
+  LocalConstraintOptions local_constraints;  // constraints to nearby older nodes
   // Wall landmarks from the line smoother's pieces (needs line_smoother.enabled and
   // loop_closure.enabled, which holds the pose graph).
   LineLandmarkOptions line_landmarks;
-  PoseGraphOptions pose_graph;
+  PoseGraphOptions pose_graph;  // the optimiser's iterations and robust loss
   // Standard deviations of a sequential constraint over the front end's motion between two
   // nodes: translation constant + fraction * distance, rotation constant + fraction * angle
   // turned + per_metre * distance. The front end is locally better than any loop closure

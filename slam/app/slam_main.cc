@@ -1,13 +1,10 @@
 // mrslam-slam: one robot's SLAM process. Subscribes <ROBOT>_SCAN and <ROBOT>_ODOM (never
 // ground truth), runs SlamProcessor, publishes <ROBOT>_POSE per scan and <ROBOT>_MAP
 // (zstd) every map period of simulation time, and takes part in the lockstep clock.
-#include <yaml-cpp/yaml.h>
-
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <deque>
 #include <iostream>
-#include <map>
 #include <mrslam/laser_scan_t.hpp>
 #include <mrslam/occupancy_grid_t.hpp>
 #include <mrslam/odometry_t.hpp>
@@ -19,6 +16,7 @@
 #include "lcmio/grid_message.h"
 #include "lcmio/node.h"
 #include "sim/scenario/scenario.h"
+#include "slam/app/slam_config.h"
 #include "slam/slam_processor.h"
 
 namespace mrslam {
@@ -32,55 +30,6 @@ struct Args {
   double map_period_s = 0.0;  // 0: scenario's slam.map_period, else 1 s
   lcmio::NodeOptions node;
 };
-
-double ReadPositive(const YAML::Node& node, const std::string& key, const std::string& file) {
-  try {
-    const double value = node.as<double>();
-    if (!(value > 0.0) || !std::isfinite(value)) throw YAML::Exception(YAML::Mark(), "");
-    return value;
-  } catch (const YAML::Exception&) {
-    throw InputError(file + ": key 'slam." + key + "': expected a positive number");
-  }
-}
-
-// The scenario's optional `slam:` section: resolution, map_period, update_distance,
-// update_angle (positive numbers), loop_closure, line_smoothing and wall_landmarks
-// (true/false). Unknown
-// keys are errors (likely typos).
-void ApplyScenarioSection(const sim::Scenario& scenario, SlamOptions* options,
-                          double* map_period_s) {
-  const YAML::Node& section = scenario.slam;
-  if (!section || section.IsNull()) return;
-  if (!section.IsMap()) throw InputError(scenario.path + ": key 'slam': expected a mapping");
-  const std::map<std::string, double*> numbers = {
-      {"resolution", &options->map.resolution},
-      {"map_period", map_period_s},
-      {"update_distance", &options->map_update_distance},
-      {"update_angle", &options->map_update_angle}};
-  const std::map<std::string, bool*> switches = {
-      {"loop_closure", &options->loop_closure.enabled},
-      {"line_smoothing", &options->line_smoother.enabled},
-      {"wall_landmarks", &options->line_landmarks.enabled}};
-  for (const auto& entry : section) {
-    const std::string key = entry.first.as<std::string>();
-    if (const auto number = numbers.find(key); number != numbers.end()) {
-      *number->second = ReadPositive(entry.second, key, scenario.path);
-    } else if (const auto flag = switches.find(key); flag != switches.end()) {
-      try {
-        *flag->second = entry.second.as<bool>();
-      } catch (const YAML::Exception&) {
-        throw InputError(scenario.path + ": key 'slam." + key + "': expected true or false");
-      }
-    } else {
-      std::string expected;
-      for (const auto& [name, value] : numbers) expected += name + ", ";
-      for (const auto& [name, value] : switches) expected += name + ", ";
-      expected.resize(expected.size() - 2);
-      throw InputError(scenario.path + ": key 'slam." + key + "': unknown (expected one of " +
-                       expected + ")");
-    }
-  }
-}
 
 class SlamNode {
  public:
@@ -194,8 +143,7 @@ int Main(int argc, char** argv) {
   lcmio::AddNodeOptions(app, &args.node);
   CLI11_PARSE(app, argc, argv);
 
-  SlamOptions options;
-  double map_period_s = 1.0;
+  SlamProcessOptions process;
   try {
     if (!args.scenario_path.empty()) {
       const sim::Scenario scenario = sim::LoadScenario(args.scenario_path);
@@ -205,15 +153,16 @@ int Main(int argc, char** argv) {
         throw InputError(args.scenario_path + ": key 'robots': no robot named '" + args.robot +
                          "'");
       }
-      ApplyScenarioSection(scenario, &options, &map_period_s);
+      Section section(scenario.path, "slam", scenario.slam);
+      process = ReadSlamProcessOptions(section);
     }
     if (args.resolution != 0.0) {
       if (!(args.resolution > 0.0)) throw InputError("--resolution: expected a positive number");
-      options.map.resolution = args.resolution;
+      process.slam.map.resolution = args.resolution;
     }
     if (args.map_period_s != 0.0) {
       if (!(args.map_period_s > 0.0)) throw InputError("--map-period: expected a positive number");
-      map_period_s = args.map_period_s;
+      process.map_period_s = args.map_period_s;
     }
   } catch (const InputError& e) {
     std::cerr << "mrslam-slam: " << e.what() << "\n";
@@ -221,7 +170,7 @@ int Main(int argc, char** argv) {
   }
   if (args.node.name.empty()) args.node.name = "slam_" + args.robot;
   try {
-    SlamNode node(args, options, map_period_s);
+    SlamNode node(args, process.slam, process.map_period_s);
     return node.Run();
   } catch (const std::exception& e) {
     std::cerr << "mrslam-slam: " << e.what() << "\n";

@@ -16,7 +16,8 @@ mrslam_add_catch_test(slam_tests slam
     slam_processor_test.cc
     map_codec_test.cc
     moving_obstacle_test.cc
-  LIBS mrslam_slam_test_world mrslam::slam mrslam::common)
+    slam_options_reader_test.cc
+  LIBS mrslam_slam_test_world mrslam::slam mrslam::slam_options mrslam::common)
 
 if(TARGET mrslam-slam AND TARGET mrslam-sim)
   mrslam_add_catch_test(slam_process_test slam
