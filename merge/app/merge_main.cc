@@ -6,13 +6,16 @@
 #include <mrslam/map_transform_set_t.hpp>
 #include <mrslam/merge_attempt_t.hpp>
 #include <mrslam/occupancy_grid_t.hpp>
+#include <optional>
 #include <sstream>
 
 #include "common/errors.h"
 #include "lcmio/channels.h"
 #include "lcmio/grid_message.h"
 #include "lcmio/node.h"
+#include "merge/app/merge_config.h"
 #include "merge/online_merger.h"
+#include "sim/scenario/scenario.h"
 
 namespace mrslam {
 namespace {
@@ -145,6 +148,37 @@ class MergeProcess {
   std::map<std::string, bool> logged_;
 };
 
+// The scenario's `merge:` section, then the flags over it. Returns false on bad input (said).
+bool ReadOptions(const std::string& scenario_path, const std::optional<std::string>& method,
+                 const std::optional<double>& period,
+                 const std::optional<double>& transforms_period,
+                 merge::MergeProcessOptions* options) {
+  try {
+    if (!scenario_path.empty()) {
+      const sim::Scenario scenario = sim::LoadScenario(scenario_path);
+      Section section(scenario.path, "merge", scenario.merge);
+      *options = merge::ReadMergeOptions(section);
+    }
+  } catch (const InputError& e) {
+    std::cerr << "mrslam-merge: " << e.what() << "\n";
+    return false;
+  }
+  if (method) options->merger.method = *method;
+  if (period) options->merger.period_s = *period;
+  if (transforms_period) options->transforms_period_s = *transforms_period;
+  return true;
+}
+
+std::vector<std::string> SplitRobots(const std::string& robots_arg) {
+  std::vector<std::string> robots;
+  std::stringstream ss(robots_arg);
+  std::string name;
+  while (std::getline(ss, name, ',')) {
+    if (!name.empty()) robots.push_back(name);
+  }
+  return robots;
+}
+
 }  // namespace
 }  // namespace mrslam
 
@@ -152,21 +186,21 @@ int main(int argc, char** argv) {
   using namespace mrslam;
   CLI::App app{"mrslam-merge: online map merging (the paper's Algorithm 1)"};
   std::string robots_arg;
-  merge::OnlineMergerOptions options;
-  double transforms_period_s = 1.0;
+  std::optional<std::string> method;
+  std::optional<double> period, transforms_period;
   lcmio::NodeOptions node_options;
   node_options.name = "merge";
   app.add_option("--robots", robots_arg, "robot names, comma-separated")->required();
-  app.add_option("--method", options.method, "paper, paper-first, paper-exact, akaze or orb")
+  app.add_option("--method", method, "paper, paper-first, paper-exact, akaze or orb")
       ->check(CLI::IsMember({"paper", "paper-first", "paper-exact", "akaze", "orb"}));
-  app.add_option("--period", options.period_s,
+  app.add_option("--period", period,
                  "re-estimate at most every this many seconds of sim time (when a map changed)");
-  app.add_option("--transforms-period", transforms_period_s,
+  app.add_option("--transforms-period", transforms_period,
                  "publish MAP_TRANSFORMS at least this often (sim s)");
   app.add_option("--name", node_options.name, "lockstep participant name");
-  // The launcher passes the scenario to every process; the merger needs nothing from it yet.
+  // The launcher passes the scenario to every process: its `merge:` section sets the defaults.
   std::string scenario_path;
-  app.add_option("scenario", scenario_path, "scenario YAML (accepted for the launcher)");
+  app.add_option("scenario", scenario_path, "scenario YAML (its merge: section; flags override)");
   lcmio::AddNodeOptions(app, &node_options);
   try {
     app.parse(argc, argv);
@@ -174,21 +208,18 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;
   }
-  std::vector<std::string> robots;
-  {
-    std::stringstream ss(robots_arg);
-    std::string name;
-    while (std::getline(ss, name, ',')) {
-      if (!name.empty()) robots.push_back(name);
-    }
+  merge::MergeProcessOptions options;
+  if (!ReadOptions(scenario_path, method, period, transforms_period, &options)) {
+    return kExitBadInput;
   }
+  const std::vector<std::string> robots = SplitRobots(robots_arg);
   if (robots.empty()) {
     std::cerr << "mrslam-merge: --robots names no robot\n";
     return kExitBadInput;
   }
   try {
     lcmio::Node node(node_options);
-    MergeProcess process(&node, robots, options, transforms_period_s);
+    MergeProcess process(&node, robots, options.merger, options.transforms_period_s);
     return node.Run();
   } catch (const std::exception& e) {
     std::cerr << "mrslam-merge: " << e.what() << "\n";

@@ -31,3 +31,9 @@ if(TARGET mrslam-merge)
   target_compile_definitions(merge_process_tests PRIVATE
     MRSLAM_MERGE_PROCESS="$<TARGET_FILE:mrslam-merge>")
 endif()
+
+# The `merge:` section reader of the online process.
+if(TARGET mrslam_merge_app_config)
+  mrslam_add_catch_test(merge_config_tests merge SOURCES merge_config_test.cc
+    LIBS mrslam::merge_app_config)
+endif()
