@@ -1,45 +1,40 @@
 #include "decide/app/decide_config.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include "common/errors.h"
 #include "sim/scenario/scenario.h"
 
 namespace mrslam::decide {
 
-DecideProcessOptions DecideOptionsFromScenario(const std::string& scenario_path) {
+DecideProcessOptions ReadDecideOptions(Section& section) {
   DecideProcessOptions options;
-  if (scenario_path.empty()) return options;
-  const sim::Scenario scenario = sim::LoadScenario(scenario_path);
-  options.decider.cost_map.robot_radius_m = scenario.robot.radius;
-  const YAML::Node& section = scenario.decide;
-  if (!section || section.IsNull()) return options;
-  if (!section.IsMap()) throw InputError(scenario_path + ": key 'decide': expected a mapping");
-  for (const auto& entry : section) {
-    const std::string key = entry.first.as<std::string>();
-    const YAML::Node& value = entry.second;
-    if (key == "policy") {
-      try {
-        options.decider.policy = ParsePolicy(value.as<std::string>());
-      } catch (const YAML::Exception&) {
-        throw InputError(scenario_path + ": key 'decide.policy': expected a string");
-      } catch (const InputError& e) {
-        throw InputError(scenario_path + ": key 'decide.policy': " + e.what());
-      }
-    } else if (key == "period") {
-      options.period_s = sim::SectionPositiveNumber(value, scenario_path, "decide", key);
-    } else if (key == "min_frontier_size") {
-      options.decider.frontiers.min_size_m =
-          sim::SectionPositiveNumber(value, scenario_path, "decide", key);
-    } else if (key == "status_timeout") {
-      options.decider.status_timeout_s =
-          sim::SectionPositiveNumber(value, scenario_path, "decide", key);
-    } else {
-      throw InputError(scenario_path + ": key 'decide." + key +
-                       "': unknown key (expected policy, period, min_frontier_size or "
-                       "status_timeout)");
-    }
+  DeciderOptions& d = options.decider;
+  std::string policy = PolicyName(d.policy);
+  section.Optional("policy", &policy, "paper, nearest or utility");
+  try {
+    d.policy = ParsePolicy(policy);
+  } catch (const InputError& e) {
+    throw InputError(section.file() + ": key '" + section.Key("policy") + "': " + e.what());
   }
+  section.OptionalPositive("period", &options.period_s, "s");
+  section.OptionalPositive("min_frontier_size", &d.frontiers.min_size_m, "m");
+  section.OptionalPositive("status_timeout", &d.status_timeout_s, "s");
+  section.OptionalNonNegative("order_settle", &d.order_settle_s, "s");
+  section.OptionalNonNegative("blacklist_radius", &d.blacklist_radius_m, "m");
+  section.OptionalNonNegative("blacklist_ttl", &d.blacklist_ttl_s, "s");
+  section.OptionalNonNegative("revisit_grace", &d.revisit_grace_s, "s");
+  section.OptionalNonNegative("clear_robot_footprint", &d.clear_robot_footprint_m, "m");
+  section.OptionalNonNegative("end_min_time", &d.end.min_time_s, "s");
+  section.OptionalCount("end_confirm_rounds", &d.end.confirm_rounds, 1);
+  section.RejectUnknownKeys();
+  return options;
+}
+
+DecideProcessOptions DecideOptionsFromScenario(const std::string& scenario_path) {
+  if (scenario_path.empty()) return DecideProcessOptions();
+  const sim::Scenario scenario = sim::LoadScenario(scenario_path);
+  Section section(scenario.path, "decide", scenario.decide);
+  DecideProcessOptions options = ReadDecideOptions(section);
+  options.decider.cost_map.robot_radius_m = scenario.robot.radius;
   return options;
 }
 

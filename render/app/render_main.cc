@@ -28,6 +28,7 @@
 #include "lcmio/channels.h"
 #include "lcmio/grid_message.h"
 #include "lcmio/node.h"
+#include "render/app/render_options.h"
 #include "render/renderer.h"
 #include "render/run_view.h"
 #include "render/video_recorder.h"
@@ -37,45 +38,6 @@ namespace mrslam::render {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct RenderProcessOptions {
-  std::string out_dir;
-  double every_s = 10.0;  // sim s between snapshots
-  bool video = false;
-  double video_period_s = 1.0;  // sim s between video frames
-  double video_fps = 10.0;      // playback rate
-  int width_px = 1024;
-};
-
-// The scenario's optional `render:` section; command-line flags override it.
-void ReadRenderSection(const sim::Scenario& scenario, RenderProcessOptions* options) {
-  const YAML::Node& section = scenario.render;
-  if (!section || section.IsNull()) return;
-  const std::string where = scenario.path + ": key 'render";
-  if (!section.IsMap()) throw InputError(where + "': expected a map");
-  for (const auto& item : section) {
-    const std::string key = item.first.as<std::string>();
-    try {
-      if (key == "every") {
-        options->every_s = item.second.as<double>();
-      } else if (key == "width") {
-        options->width_px = item.second.as<int>();
-      } else if (key == "video") {
-        options->video = item.second.as<bool>();
-      } else if (key == "video_period") {
-        options->video_period_s = item.second.as<double>();
-      } else if (key == "video_fps") {
-        options->video_fps = item.second.as<double>();
-      } else {
-        throw InputError(where + "." + key +
-                         "': unknown key (expected every, width, video, video_period, "
-                         "video_fps)");
-      }
-    } catch (const YAML::Exception&) {
-      throw InputError(where + "." + key + "': wrong type");
-    }
-  }
-}
 
 void Validate(const RenderProcessOptions& options) {
   if (!(options.every_s > 0.0)) throw InputError("--every: expected a value > 0");
@@ -306,7 +268,10 @@ int main(int argc, char** argv) {
   try {
     // Log robots: their starts from the logs, the reference map as the floor plan.
     const mrslam::sim::Scenario scenario = mrslam::datasets::LoadScenarioWithLogs(scenario_path);
-    mrslam::render::ReadRenderSection(scenario, &options);
+    mrslam::Section section(scenario.path, "render", scenario.render);
+    const std::string out_dir = options.out_dir;
+    options = mrslam::render::ReadRenderOptions(section);
+    options.out_dir = out_dir;
     if (every) options.every_s = *every;
     if (video) options.video = true;
     if (video_period) options.video_period_s = *video_period;

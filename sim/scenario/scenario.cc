@@ -213,19 +213,6 @@ bool CheckLogTeam(const Section& top, const YAML::Node& robots) {
 
 }  // namespace
 
-double SectionPositiveNumber(const YAML::Node& value, const std::string& file,
-                             const std::string& section, const std::string& key) {
-  const std::string where = file + ": key '" + section + "." + key + "': expected ";
-  double number = 0.0;
-  try {
-    number = value.as<double>();
-  } catch (const YAML::Exception&) {
-    throw InputError(where + "a number");
-  }
-  if (!(number > 0.0) || !std::isfinite(number)) throw InputError(where + "a value > 0");
-  return number;
-}
-
 std::string CheckStartPosition(const OccupancyGrid& floor_plan, const Eigen::Vector2d& position,
                                double radius, bool unknown_is_wall) {
   const GridGeometry& g = floor_plan.geometry;

@@ -96,11 +96,6 @@ std::string DataDirectory();
 // a wall or outside the map, or an unreadable floor plan.
 Scenario LoadScenario(const std::string& path);
 
-// Reads a positive number from a process's own scenario section (slam, nav, decide, ...).
-// Throws InputError "FILE: key 'SECTION.KEY': expected ..." otherwise.
-double SectionPositiveNumber(const YAML::Node& value, const std::string& file,
-                             const std::string& section, const std::string& key);
-
 // Whether a disc of `radius` at `position` lies in free space of the floor plan. Returns an
 // empty string when it does, else the reason.
 std::string CheckStartPosition(const OccupancyGrid& floor_plan, const Eigen::Vector2d& position,

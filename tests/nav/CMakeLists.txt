@@ -10,3 +10,7 @@ if(TARGET mrslam-nav)
     NETNS)
   add_dependencies(nav_process_test mrslam-nav)
 endif()
+
+# The `nav:` section reader of the process.
+mrslam_add_catch_test(nav_config_tests decide SOURCES nav_config_test.cc
+  LIBS mrslam_nav_app_config)

@@ -13,3 +13,9 @@ if(TARGET mrslam-render)
   target_link_libraries(render_fake_publisher PRIVATE mrslam::lcmio mrslam::scenario)
   add_dependencies(render_process_test mrslam-render mrslam-sim render_fake_publisher)
 endif()
+
+# The `render:` section reader of the process.
+if(TARGET mrslam_render_options)
+  mrslam_add_catch_test(render_options_test tools SOURCES render_options_test.cc
+    LIBS mrslam::render_options)
+endif()

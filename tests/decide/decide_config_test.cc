@@ -1,0 +1,52 @@
+#include "decide/app/decide_config.h"
+
+#include <catch2/catch.hpp>
+#include <string>
+
+namespace mrslam::decide {
+namespace {
+
+DecideProcessOptions Read(const std::string& yaml) {
+  Section section("s.yaml", "decide", YAML::Load(yaml));
+  return ReadDecideOptions(section);
+}
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    Read(yaml);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_CASE("decide options: an empty section gives the defaults") {
+  const DecideProcessOptions read = Read("{}");
+  const DecideProcessOptions defaults;
+  CHECK(read.decider.policy == defaults.decider.policy);
+  CHECK(read.period_s == defaults.period_s);
+  CHECK(read.decider.status_timeout_s == defaults.decider.status_timeout_s);
+  CHECK(read.decider.end.confirm_rounds == defaults.decider.end.confirm_rounds);
+}
+
+TEST_CASE("decide options: keys reach their fields") {
+  const DecideProcessOptions o = Read(
+      "{policy: nearest, period: 2, min_frontier_size: 0.6, status_timeout: 4,"
+      " blacklist_ttl: 30, end_min_time: 5, end_confirm_rounds: 2}");
+  CHECK(o.decider.policy == Policy::kNearest);
+  CHECK(o.period_s == 2.0);
+  CHECK(o.decider.frontiers.min_size_m == 0.6);
+  CHECK(o.decider.status_timeout_s == 4.0);
+  CHECK(o.decider.blacklist_ttl_s == 30.0);
+  CHECK(o.decider.end.min_time_s == 5.0);
+  CHECK(o.decider.end.confirm_rounds == 2);
+}
+
+TEST_CASE("decide options: a typo or a bad value names the file and key") {
+  CHECK(ErrorOf("{polcy: paper}").find("s.yaml: key 'decide.polcy'") != std::string::npos);
+  CHECK(ErrorOf("{policy: greedy}").find("s.yaml: key 'decide.policy'") != std::string::npos);
+  CHECK(ErrorOf("{period: fast}").find("s.yaml: key 'decide.period'") != std::string::npos);
+}
+
+}  // namespace
+}  // namespace mrslam::decide
