@@ -22,6 +22,7 @@
 #include "datasets/log_team.h"
 #include "launcher/fault_schedule.h"
 #include "launcher/process_group.h"
+#include "launcher/process_sections.h"
 #include "launcher/report_writer.h"
 #include "launcher/run_monitor.h"
 #include "lcmio/channels.h"
@@ -229,6 +230,7 @@ int LoadRunScenario(const RunArgs& args, sim::Scenario* scenario) {
   try {
     // With log robots, their start poses and (without a floor plan) the reference map too.
     *scenario = datasets::LoadScenarioWithLogs(args.scenario_path);
+    CheckProcessSections(*scenario);
   } catch (const InputError& e) {
     std::cerr << "mrslam run: " << e.what() << "\n";
     return kExitBadInput;

@@ -100,3 +100,10 @@ if(TARGET mrslam)
     ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.sh ${CMAKE_BINARY_DIR}/bin
     ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/exit_codes_test)
 endif()
+
+# A typo in a process's own scenario section exits 2 naming the key, before anything starts.
+if(TARGET mrslam)
+  mrslam_add_netns_test("tools.mrslam run exits 2 naming a typo in a process's section"
+    ${CMAKE_CURRENT_SOURCE_DIR}/bad_section_test.sh ${CMAKE_BINARY_DIR}/bin
+    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_section_test)
+endif()
