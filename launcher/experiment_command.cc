@@ -207,9 +207,14 @@ std::vector<std::vector<std::string>> ResolveTeams(const std::vector<std::string
   return teams;
 }
 
-std::vector<ExperimentRow> SummariseExperiment(const std::vector<nlohmann::json>& reports) {
-  // Keyed by policy, team size and team, so that rows come singles first, then pairs.
-  std::map<std::tuple<std::string, int, std::string>, std::vector<const nlohmann::json*>> groups;
+namespace {
+
+// Keyed by policy, team size and team, so that rows come singles first, then pairs.
+using RunGroups =
+    std::map<std::tuple<std::string, int, std::string>, std::vector<const nlohmann::json*>>;
+
+RunGroups GroupReports(const std::vector<nlohmann::json>& reports) {
+  RunGroups groups;
   for (const auto& r : reports) {
     std::vector<std::string> team;
     for (const auto& robot : r.value("robots", nlohmann::json::array())) {
@@ -218,51 +223,57 @@ std::vector<ExperimentRow> SummariseExperiment(const std::vector<nlohmann::json>
     groups[{r.value("policy", "paper"), static_cast<int>(team.size()), TeamLabel(team)}].push_back(
         &r);
   }
-  std::vector<ExperimentRow> rows;
-  std::map<std::pair<std::string, std::string>, double> single_robot_time;  // policy, robot
-  for (const auto& [key, runs] : groups) {
-    ExperimentRow row;
-    row.policy = std::get<0>(key);
-    row.robots = std::get<1>(key);
-    row.team = std::get<2>(key);
-    row.runs = static_cast<int>(runs.size());
-    row.coverage_min = 1.0;
-    double time_sum = 0, t90_sum = 0, error_sum = 0, distance_sum = 0;
-    int t90_n = 0, error_n = 0;
-    std::vector<double> merge_ms;
-    for (const nlohmann::json* r : runs) {
-      const bool finished = r->value("finished", false);
-      row.finished += finished ? 1 : 0;
-      time_sum += Number(*r, finished ? "exploration_time_s" : "sim_time_s").value_or(0.0);
-      if (const auto t90 = Number(*r, "t90_s")) {
-        t90_sum += *t90;
-        ++t90_n;
-      }
-      if (const auto error = Number(*r, "reconstruction_error_m")) {
-        error_sum += *error * 100.0;
-        ++error_n;
-      }
-      row.coverage_min = std::min(row.coverage_min, Number(*r, "coverage").value_or(0.0));
-      for (const auto& robot : r->value("robots", nlohmann::json::array())) {
-        if (robot.is_object()) distance_sum += Number(robot, "distance_m").value_or(0.0);
-      }
-      const auto merge = r->find("merge");
-      if (merge != r->end() && merge->is_object()) {
-        if (const auto ms = Number(*merge, "median_ms")) merge_ms.push_back(*ms);
-      }
+  return groups;
+}
+
+// One row from the reports of one policy and team; reduction_pct is left to AddReductions.
+ExperimentRow SummariseRuns(const RunGroups::key_type& key,
+                            const std::vector<const nlohmann::json*>& runs) {
+  ExperimentRow row;
+  row.policy = std::get<0>(key);
+  row.robots = std::get<1>(key);
+  row.team = std::get<2>(key);
+  row.runs = static_cast<int>(runs.size());
+  row.coverage_min = 1.0;
+  double time_sum = 0, t90_sum = 0, error_sum = 0, distance_sum = 0;
+  int t90_n = 0, error_n = 0;
+  std::vector<double> merge_ms;
+  for (const nlohmann::json* r : runs) {
+    const bool finished = r->value("finished", false);
+    row.finished += finished ? 1 : 0;
+    time_sum += Number(*r, finished ? "exploration_time_s" : "sim_time_s").value_or(0.0);
+    if (const auto t90 = Number(*r, "t90_s")) {
+      t90_sum += *t90;
+      ++t90_n;
     }
-    row.mean_time_s = time_sum / row.runs;
-    row.mean_t90_s = t90_n > 0 ? t90_sum / t90_n : -1.0;
-    row.mean_error_cm = error_n > 0 ? error_sum / error_n : -1.0;
-    row.mean_distance_m = distance_sum / row.runs;
-    if (!merge_ms.empty()) {
-      std::sort(merge_ms.begin(), merge_ms.end());
-      row.median_merge_ms = merge_ms[merge_ms.size() / 2];
+    if (const auto error = Number(*r, "reconstruction_error_m")) {
+      error_sum += *error * 100.0;
+      ++error_n;
     }
-    if (row.robots == 1) single_robot_time[{row.policy, row.team}] = row.mean_time_s;
-    rows.push_back(row);
+    row.coverage_min = std::min(row.coverage_min, Number(*r, "coverage").value_or(0.0));
+    for (const auto& robot : r->value("robots", nlohmann::json::array())) {
+      if (robot.is_object()) distance_sum += Number(robot, "distance_m").value_or(0.0);
+    }
+    const auto merge = r->find("merge");
+    if (merge != r->end() && merge->is_object()) {
+      if (const auto ms = Number(*merge, "median_ms")) merge_ms.push_back(*ms);
+    }
   }
-  for (auto& row : rows) {
+  row.mean_time_s = time_sum / row.runs;
+  row.mean_t90_s = t90_n > 0 ? t90_sum / t90_n : -1.0;
+  row.mean_error_cm = error_n > 0 ? error_sum / error_n : -1.0;
+  row.mean_distance_m = distance_sum / row.runs;
+  if (!merge_ms.empty()) {
+    std::sort(merge_ms.begin(), merge_ms.end());
+    row.median_merge_ms = merge_ms[merge_ms.size() / 2];
+  }
+  return row;
+}
+
+// Each team's time against its members' own single-robot times (same policy).
+void AddReductions(const std::map<std::pair<std::string, std::string>, double>& single_robot_time,
+                   std::vector<ExperimentRow>* rows) {
+  for (auto& row : *rows) {
     row.reduction_pct = std::numeric_limits<double>::quiet_NaN();
     if (row.robots < 2) continue;
     double baseline_sum = 0.0;
@@ -276,6 +287,19 @@ std::vector<ExperimentRow> SummariseExperiment(const std::vector<nlohmann::json>
     if (baseline_n > 0)
       row.reduction_pct = 100.0 * (1.0 - row.mean_time_s * baseline_n / baseline_sum);
   }
+}
+
+}  // namespace
+
+std::vector<ExperimentRow> SummariseExperiment(const std::vector<nlohmann::json>& reports) {
+  std::vector<ExperimentRow> rows;
+  std::map<std::pair<std::string, std::string>, double> single_robot_time;  // policy, robot
+  for (const auto& [key, runs] : GroupReports(reports)) {
+    rows.push_back(SummariseRuns(key, runs));
+    const ExperimentRow& row = rows.back();
+    if (row.robots == 1) single_robot_time[{row.policy, row.team}] = row.mean_time_s;
+  }
+  AddReductions(single_robot_time, &rows);
   return rows;
 }
 
