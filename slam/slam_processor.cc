@@ -406,6 +406,8 @@ void SlamProcessor::InsertScanAt(const LaserScan& scan, const Rigid2& pose) {
   ++counters_.map_updates;
 }
 
+// One piece over 60 lines: each outcome's early return needs the prediction and the delta
+// computed at its top, and the odometry calibration updates private state.
 ScanOutcome SlamProcessor::ProcessScan(const LaserScan& scan) {
   ++counters_.scans;
   Rigid2 odometry;
