@@ -4,14 +4,6 @@
 #include <cmath>
 
 namespace mrslam::decide {
-namespace {
-
-bool StartsWith(const std::string& s, const std::string& prefix) {
-  return s.compare(0, prefix.size(), prefix) == 0;
-}
-
-}  // namespace
-
 Decider::Decider(std::vector<std::string> robots, const DeciderOptions& options)
     : robots_(std::move(robots)), options_(options), monitor_(options.end) {
   for (const std::string& r : robots_) records_[r];
@@ -35,13 +27,20 @@ void Decider::ReportStatus(const std::string& robot, const RobotReport& report, 
   RobotRecord& record = it->second;
   // The order we sent is over: remember where, so that it is not handed out again.
   if (record.has_order && !report.has_target && report.target_id == record.order_id) {
-    const bool gave_up = StartsWith(report.detail, "gave_up");
-    const bool reached = StartsWith(report.detail, "reached");
-    if (gave_up || reached) {
-      dropped_.push_back({robot, record.order_point, time_s, reached});
-      record.has_order = false;
-    } else if (StartsWith(report.detail, "cancelled")) {
-      record.has_order = false;
+    switch (report.outcome) {
+      case nav::TargetOutcome::kReached:
+      case nav::TargetOutcome::kGaveUpNoPath:
+      case nav::TargetOutcome::kGaveUpNoProgress:
+        dropped_.push_back(
+            {robot, record.order_point, time_s, report.outcome == nav::TargetOutcome::kReached});
+        record.has_order = false;
+        break;
+      case nav::TargetOutcome::kCancelled:
+        record.has_order = false;
+        break;
+      case nav::TargetOutcome::kNone:
+      case nav::TargetOutcome::kActive:
+        break;  // not over yet as far as the navigator says
     }
   }
   record.report = report;

@@ -53,7 +53,9 @@ struct RobotReport {
   bool has_target = false;
   int64_t target_id = -1;
   Eigen::Vector2d target = Eigen::Vector2d::Zero();
-  std::string detail;  // "reached", "gave_up: ...", ... (see nav/README.md)
+  // What became of target_id: once it is over (no target), a reached or given-up target is
+  // remembered for the blacklist, and a cancelled one is simply dropped.
+  nav::TargetOutcome outcome = nav::TargetOutcome::kNone;
 };
 
 // An order for one robot, in that robot's own map frame.

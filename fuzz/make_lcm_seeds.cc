@@ -1,6 +1,7 @@
 // Writes the seed corpus of fuzz_lcm_decode: one file per LCM type with a default message,
 // plus filled-in messages for the types whose fields steer decoding (strings, arrays, nested
-// types, grid payloads). Each file is the type index byte followed by the LCM encoding.
+// types, grid payloads) and a status with an outcome. Each file is the type index byte
+// followed by the LCM encoding.
 //   make_lcm_seeds OUTPUT_DIR
 #include <cstdio>
 #include <fstream>
@@ -114,6 +115,17 @@ int main(int argc, char** argv) {
   }
   transforms.num_transforms = 2;
   ok &= Write(dir, "map_transform_set_t_two", transforms);
+
+  mrslam::robot_status_t status{};
+  status.utime = 2500000;
+  status.run_id = 7;
+  status.robot = "Mars";
+  status.state = mrslam::robot_status_t::STATE_STOPPED;
+  status.target_id = 3;
+  status.target_x = 2.3;
+  status.detail = "gave_up: no path";
+  status.outcome = mrslam::robot_status_t::OUTCOME_GAVE_UP_NO_PATH;
+  ok &= Write(dir, "robot_status_t_gave_up", status);
 
   if (!ok) {
     std::fprintf(stderr, "cannot write the seeds into %s\n", dir.c_str());

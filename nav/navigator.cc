@@ -22,20 +22,26 @@ const char* NavStateName(NavState state) {
   return "?";
 }
 
-const char* TargetOutcomeName(TargetOutcome outcome) {
+const char* TargetOutcomeDetail(TargetOutcome outcome) {
   switch (outcome) {
     case TargetOutcome::kNone:
-      return "none";
+      return "no target";
     case TargetOutcome::kActive:
       return "active";
     case TargetOutcome::kReached:
       return "reached";
-    case TargetOutcome::kGaveUp:
-      return "gave_up";
+    case TargetOutcome::kGaveUpNoPath:
+      return "gave_up: no path";
+    case TargetOutcome::kGaveUpNoProgress:
+      return "gave_up: no progress";
     case TargetOutcome::kCancelled:
       return "cancelled";
   }
   return "?";
+}
+
+bool GaveUp(TargetOutcome outcome) {
+  return outcome == TargetOutcome::kGaveUpNoPath || outcome == TargetOutcome::kGaveUpNoProgress;
 }
 
 Navigator::Navigator(const NavigatorOptions& options)
@@ -77,7 +83,6 @@ void Navigator::SetTarget(int64_t id, const Eigen::Vector2d& target, double time
   last_target_id_ = id;
   last_target_point_ = target;
   outcome_ = TargetOutcome::kActive;
-  outcome_detail_.clear();
   path_.clear();
   plan_failures_ = 0;
   last_plan_time_s_ = -1e9;
@@ -90,7 +95,7 @@ void Navigator::SetTarget(int64_t id, const Eigen::Vector2d& target, double time
 
 void Navigator::CancelTarget(int64_t id) {
   if (!target_ || (id >= 0 && target_->id != id)) return;
-  FinishTarget(TargetOutcome::kCancelled, "cancelled");
+  FinishTarget(TargetOutcome::kCancelled);
 }
 
 bool Navigator::ReachedWithoutMoving() const {
@@ -103,12 +108,11 @@ bool Navigator::ReachedWithoutMoving() const {
          (position - *last_look_around_position_).norm() > options_.goal_tolerance_m;
 }
 
-void Navigator::FinishTarget(TargetOutcome outcome, const std::string& detail) {
+void Navigator::FinishTarget(TargetOutcome outcome) {
   target_.reset();
   look_around_.reset();
   path_.clear();
   outcome_ = outcome;
-  outcome_detail_ = detail;
   blocked_since_s_ = -1.0;
 }
 
@@ -203,14 +207,6 @@ bool Navigator::InputsMissing(double time_s, NavStatus* status) const {
   return false;
 }
 
-std::string Navigator::OutcomeDetail() const {
-  if (outcome_ == TargetOutcome::kNone) return "no target";
-  return std::string(TargetOutcomeName(outcome_)) +
-         (outcome_detail_.empty() || outcome_detail_ == TargetOutcomeName(outcome_)
-              ? ""
-              : ": " + outcome_detail_);
-}
-
 void Navigator::StepAtTarget(double time_s, NavOutput* out) {
   const Eigen::Vector2d position = pose_->translation();
   if (!look_around_ && ReachedWithoutMoving()) {
@@ -229,8 +225,8 @@ void Navigator::StepAtTarget(double time_s, NavOutput* out) {
       return;
     }
   }
-  FinishTarget(TargetOutcome::kReached, "reached");
-  FillStatus(NavState::kStopped, "reached", &out->status);
+  FinishTarget(TargetOutcome::kReached);
+  FillStatus(NavState::kStopped, TargetOutcomeDetail(outcome_), &out->status);
 }
 
 // Replan on schedule, on a new map that the path no longer fits, and after a failure.
@@ -301,7 +297,7 @@ NavOutput Navigator::Step(double time_s) {
   NavOutput out;
   if (InputsMissing(time_s, &out.status)) return out;
   if (!target_) {
-    FillStatus(NavState::kStopped, OutcomeDetail(), &out.status);
+    FillStatus(NavState::kStopped, TargetOutcomeDetail(outcome_), &out.status);
     return out;
   }
   if ((target_->point - pose_->translation()).norm() <= options_.goal_tolerance_m) {
@@ -310,8 +306,8 @@ NavOutput Navigator::Step(double time_s) {
   }
   ReplanWhenDue(time_s);
   if (plan_failures_ >= options_.max_plan_failures) {
-    FinishTarget(TargetOutcome::kGaveUp, "no path");
-    FillStatus(NavState::kStopped, "gave_up: no path", &out.status);
+    FinishTarget(TargetOutcome::kGaveUpNoPath);
+    FillStatus(NavState::kStopped, TargetOutcomeDetail(outcome_), &out.status);
     return out;
   }
   if (path_.empty()) {
@@ -320,8 +316,8 @@ NavOutput Navigator::Step(double time_s) {
   }
   // Give up when no progress is made.
   if (NoProgress(time_s)) {
-    FinishTarget(TargetOutcome::kGaveUp, "no progress");
-    FillStatus(NavState::kStopped, "gave_up: no progress", &out.status);
+    FinishTarget(TargetOutcome::kGaveUpNoProgress);
+    FillStatus(NavState::kStopped, TargetOutcomeDetail(outcome_), &out.status);
     return out;
   }
   if (!BackingUp(time_s, &out)) FollowPath(time_s, &out);

@@ -56,9 +56,19 @@ struct NavigatorOptions {
 enum class NavState : int8_t { kOperation = 0, kPause = 1, kStopped = 2, kFailure = 3 };
 const char* NavStateName(NavState state);
 
-// What became of the latest target.
-enum class TargetOutcome { kNone, kActive, kReached, kGaveUp, kCancelled };
-const char* TargetOutcomeName(TargetOutcome outcome);
+// What became of the latest target, as robot_status_t's outcome carries it (same numbering
+// as its OUTCOME_* constants).
+enum class TargetOutcome : int8_t {
+  kNone = 0,    // no target yet
+  kActive = 1,  // the current target is being followed
+  kReached = 2,
+  kGaveUpNoPath = 3,      // max_plan_failures plans in a row found no path
+  kGaveUpNoProgress = 4,  // drest did not shrink by progress_step_m for progress_timeout_s
+  kCancelled = 5,
+};
+// The status detail that tells it, e.g. "gave_up: no path" ("no target" for kNone).
+const char* TargetOutcomeDetail(TargetOutcome outcome);
+bool GaveUp(TargetOutcome outcome);
 
 struct NavStatus {
   NavState state = NavState::kPause;
@@ -118,7 +128,7 @@ class Navigator {
   bool ReachedWithoutMoving() const;
   bool Replan(double time_s, bool with_scan_obstacles);
   double RemainingPathLength() const;
-  void FinishTarget(TargetOutcome outcome, const std::string& detail);
+  void FinishTarget(TargetOutcome outcome);
   // The stages of Step, in order.
   void FillStatus(NavState state, const std::string& detail, NavStatus* status) const;
   bool InputsMissing(double time_s, NavStatus* status) const;  // fills status when true
@@ -150,7 +160,6 @@ class Navigator {
   int64_t last_target_id_ = -1;
   Eigen::Vector2d last_target_point_ = Eigen::Vector2d::Zero();
   TargetOutcome outcome_ = TargetOutcome::kNone;
-  std::string outcome_detail_;
   std::vector<Eigen::Vector2d> path_;
   double last_plan_time_s_ = -1e9;
   int plan_failures_ = 0;

@@ -21,6 +21,7 @@
 #include "common/errors.h"
 #include "decide/app/decide_config.h"
 #include "decide/app/group_builder.h"
+#include "decide/app/status_report.h"
 #include "decide/decider.h"
 #include "lcmio/channels.h"
 #include "lcmio/grid_message.h"
@@ -47,20 +48,6 @@ std::vector<std::string> SplitRobots(const std::string& list) {
   return robots;
 }
 
-NavState StateFromWire(int8_t state, const std::string& channel) {
-  switch (state) {
-    case mrslam::robot_status_t::STATE_OPERATION:
-      return NavState::kOperation;
-    case mrslam::robot_status_t::STATE_PAUSE:
-      return NavState::kPause;
-    case mrslam::robot_status_t::STATE_STOPPED:
-      return NavState::kStopped;
-    case mrslam::robot_status_t::STATE_FAILURE:
-      return NavState::kFailure;
-  }
-  throw InputError(channel + ": field 'state': unknown value " + std::to_string(state));
-}
-
 class DecideProcess {
  public:
   DecideProcess(std::vector<std::string> robots, const DecideProcessOptions& options,
@@ -84,16 +71,7 @@ class DecideProcess {
           });
       node_->Subscribe<mrslam::robot_status_t>(
           lcmio::StatusChannel(r), [this, r](const mrslam::robot_status_t& m) {
-            RobotReport report;
-            report.state = StateFromWire(m.state, lcmio::StatusChannel(r));
-            report.drest = m.drest;
-            report.mapkno = m.mapkno;
-            report.dtrav = m.dtrav;
-            report.has_target = m.has_target;
-            report.target_id = m.target_id;
-            report.target = {m.target_x, m.target_y};
-            report.detail = m.detail;
-            decider_.ReportStatus(r, report, m.utime * 1e-6);
+            decider_.ReportStatus(r, ReportFromWire(m, lcmio::StatusChannel(r)), m.utime * 1e-6);
           });
     }
     node_->Subscribe<mrslam::occupancy_grid_t>(

@@ -315,7 +315,7 @@ ExploreModelResult RunExploreModel(const OccupancyGrid& floor_plan,
       report.has_target = out.status.has_target;
       report.target_id = out.status.target_id;
       report.target = out.status.target;
-      report.detail = out.status.detail;
+      report.outcome = out.status.outcome;
       decider.ReportStatus(r.name, report, t);
       const double theta = r.pose.angle() + out.command.angular * options.tick_s / 2;
       const Rigid2 next(r.pose.x() + out.command.linear * options.tick_s * std::cos(theta),

@@ -26,6 +26,17 @@ namespace {
 
 constexpr int64_t kFirstOwnTargetId = 1000000000;  // decide's ids count from 1
 
+// robot_status_t carries a TargetOutcome as its number: the two numberings must agree.
+constexpr int8_t Wire(TargetOutcome outcome) { return static_cast<int8_t>(outcome); }
+static_assert(Wire(TargetOutcome::kNone) == mrslam::robot_status_t::OUTCOME_NONE);
+static_assert(Wire(TargetOutcome::kActive) == mrslam::robot_status_t::OUTCOME_ACTIVE);
+static_assert(Wire(TargetOutcome::kReached) == mrslam::robot_status_t::OUTCOME_REACHED);
+static_assert(Wire(TargetOutcome::kGaveUpNoPath) ==
+              mrslam::robot_status_t::OUTCOME_GAVE_UP_NO_PATH);
+static_assert(Wire(TargetOutcome::kGaveUpNoProgress) ==
+              mrslam::robot_status_t::OUTCOME_GAVE_UP_NO_PROGRESS);
+static_assert(Wire(TargetOutcome::kCancelled) == mrslam::robot_status_t::OUTCOME_CANCELLED);
+
 class NavProcess {
  public:
   NavProcess(std::string robot, const NavProcessOptions& options, lcmio::Node* node)
@@ -127,7 +138,7 @@ class NavProcess {
     if (out.status.target_id >= kFirstOwnTargetId && !out.status.has_target &&
         out.status.target_id != last_outcome_id_) {
       last_outcome_id_ = out.status.target_id;
-      if (out.status.outcome == TargetOutcome::kGaveUp) explorer_.Blacklist(out.status.target);
+      if (GaveUp(out.status.outcome)) explorer_.Blacklist(out.status.target);
       if (out.status.outcome == TargetOutcome::kReached) last_reached_ = out.status.target;
     }
 
@@ -150,6 +161,7 @@ class NavProcess {
     status.target_x = out.status.target.x();
     status.target_y = out.status.target.y();
     status.detail = out.status.detail;
+    status.outcome = Wire(out.status.outcome);
     node_->Publish(lcmio::StatusChannel(robot_), &status);
     // Each change of state or detail, for reading a run afterwards (logs/nav_<ROBOT>.log).
     if (status.state != last_logged_state_ || status.detail != last_logged_detail_) {

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "common/errors.h"
+#include "decide/app/status_report.h"
 #include "tests/nav/test_grids.h"
 
 namespace mrslam::decide {
@@ -109,7 +111,7 @@ TEST_CASE("decider keeps and re-sends a followed target, a target given up twice
   // so the robot idles, but the exploration is not over.
   RobotReport gave_up = Report(NavState::kStopped);
   gave_up.target_id = first.target_id;
-  gave_up.detail = "gave_up: no progress";
+  gave_up.outcome = nav::TargetOutcome::kGaveUpNoProgress;
   decider.ReportStatus("Jade", gave_up, 2.0);
   round = decider.Decide(2.0, {jade});
   const TargetCommand* idle = CommandFor(round, "Jade");
@@ -128,7 +130,7 @@ TEST_CASE("decider keeps and re-sends a followed target, a target given up twice
   REQUIRE(retry);
   REQUIRE_FALSE(retry->cancel);
   gave_up.target_id = retry->target_id;
-  gave_up.detail = "gave_up: no path";
+  gave_up.outcome = nav::TargetOutcome::kGaveUpNoPath;
   decider.ReportStatus("Jade", gave_up, later + 1.0);
   round = decider.Decide(later + 1.0, {jade});
   CHECK(round.num_frontiers == 0);
@@ -136,6 +138,84 @@ TEST_CASE("decider keeps and re-sends a followed target, a target given up twice
   decider.ReportStatus("Jade", Report(NavState::kStopped), later + 2.0);
   round = decider.Decide(later + 2.0, {jade});
   CHECK(round.finished);
+}
+
+TEST_CASE("decider reacts to each outcome the navigator reports for its order", "[decide]") {
+  using nav::TargetOutcome;
+  const TargetOutcome outcome = GENERATE(
+      TargetOutcome::kNone, TargetOutcome::kActive, TargetOutcome::kReached,
+      TargetOutcome::kGaveUpNoPath, TargetOutcome::kGaveUpNoProgress, TargetOutcome::kCancelled);
+  INFO("outcome " << TargetOutcomeDetail(outcome));
+  const bool over = outcome != TargetOutcome::kNone && outcome != TargetOutcome::kActive;
+  const bool gave_up = nav::GaveUp(outcome);
+  Decider decider({"Jade"}, FastEnd());
+  MapGroup jade{"Jade", RoomWithDoor(), {{"Jade", Rigid2::Identity()}}};
+  decider.ReportPose("Jade", Rigid2(0.5, 0.5, 0.0), 0.0);
+  decider.ReportStatus("Jade", Report(NavState::kStopped), 0.0);
+  const TargetCommand first = *CommandFor(decider.Decide(0.0, {jade}), "Jade");
+  REQUIRE_FALSE(first.cancel);
+
+  // The navigator no longer has the target. Paused, the robot keeps its order, which the
+  // decider re-sends while it holds the order for followed: only an outcome that ends it
+  // drops it.
+  RobotReport done = Report(NavState::kPause);
+  done.target_id = first.target_id;
+  done.outcome = outcome;
+  decider.ReportStatus("Jade", done, 1.0);
+  RoundResult round = decider.Decide(1.0, {jade});
+  const TargetCommand* kept = CommandFor(round, "Jade");
+  CHECK((kept != nullptr) == !over);
+  if (kept != nullptr) CHECK(kept->target_id == first.target_id);
+
+  // Stopped: a robot that gave up is held back from the door (which still holds up the end);
+  // otherwise it gets the door again.
+  done.state = NavState::kStopped;
+  decider.ReportStatus("Jade", done, 2.0);
+  round = decider.Decide(2.0, {jade});
+  CHECK(CommandFor(round, "Jade")->cancel == gave_up);
+  CHECK(round.num_frontiers == 1);
+
+  // Past the revisit grace, a door that was reached yet is still a frontier is dropped for
+  // good; one given up on is still held back; any other stays on offer.
+  const double later = 1.0 + decider.options().revisit_grace_s + 1.0;
+  REQUIRE(later < 1.0 + decider.options().blacklist_ttl_s);
+  decider.ReportStatus("Jade", Report(NavState::kStopped), later);
+  round = decider.Decide(later, {jade});
+  CHECK(round.num_frontiers == (outcome == TargetOutcome::kReached ? 0 : 1));
+  CHECK(CommandFor(round, "Jade")->cancel == (gave_up || outcome == TargetOutcome::kReached));
+}
+
+TEST_CASE("decider reads the outcome off robot_status_t, never the detail", "[decide]") {
+  using nav::TargetOutcome;
+  const auto [wire, outcome] = GENERATE(
+      std::pair{mrslam::robot_status_t::OUTCOME_NONE, TargetOutcome::kNone},
+      std::pair{mrslam::robot_status_t::OUTCOME_ACTIVE, TargetOutcome::kActive},
+      std::pair{mrslam::robot_status_t::OUTCOME_REACHED, TargetOutcome::kReached},
+      std::pair{mrslam::robot_status_t::OUTCOME_GAVE_UP_NO_PATH, TargetOutcome::kGaveUpNoPath},
+      std::pair{mrslam::robot_status_t::OUTCOME_GAVE_UP_NO_PROGRESS,
+                TargetOutcome::kGaveUpNoProgress},
+      std::pair{mrslam::robot_status_t::OUTCOME_CANCELLED, TargetOutcome::kCancelled});
+  mrslam::robot_status_t message{};
+  message.state = mrslam::robot_status_t::STATE_STOPPED;
+  message.target_id = 4;
+  message.outcome = wire;
+  message.detail = "reached";  // what a person reads; it must not matter
+  const RobotReport report = ReportFromWire(message, "JADE_STATUS");
+  CHECK(report.outcome == outcome);
+  CHECK(report.state == NavState::kStopped);
+  CHECK(report.target_id == 4);
+}
+
+TEST_CASE("decider refuses a status with an unknown outcome or state, naming the field",
+          "[decide]") {
+  mrslam::robot_status_t message{};
+  message.outcome = 17;
+  CHECK_THROWS_WITH(ReportFromWire(message, "JADE_STATUS"),
+                    Catch::Contains("JADE_STATUS") && Catch::Contains("'outcome'"));
+  message.outcome = mrslam::robot_status_t::OUTCOME_NONE;
+  message.state = -3;
+  CHECK_THROWS_AS(ReportFromWire(message, "JADE_STATUS"), InputError);
+  CHECK_THROWS_WITH(ReportFromWire(message, "JADE_STATUS"), Catch::Contains("'state'"));
 }
 
 TEST_CASE("decider hands a target one robot gave up on to another robot at once", "[decide]") {
@@ -154,7 +234,7 @@ TEST_CASE("decider hands a target one robot gave up on to another robot at once"
 
   RobotReport gave_up = Report(NavState::kStopped);
   gave_up.target_id = jade_first.target_id;
-  gave_up.detail = "gave_up: no progress";
+  gave_up.outcome = nav::TargetOutcome::kGaveUpNoProgress;
   decider.ReportStatus("Jade", gave_up, 1.0);
   decider.ReportStatus("Luna", Report(NavState::kStopped), 1.0);
   round = decider.Decide(1.0, {group});

@@ -193,7 +193,7 @@ TEST_CASE("nav navigator gives up on a target with no path", "[nav]") {
   Navigator nav;
   nav.SetTarget(3, {3.2, 0.8}, 0.0);
   const Run run = Drive(nav, world, Rigid2(0.8, 0.8, 0.0), 30.0);
-  CHECK(run.last_status.outcome == TargetOutcome::kGaveUp);
+  CHECK(run.last_status.outcome == TargetOutcome::kGaveUpNoPath);
   CHECK(run.last_status.state == NavState::kStopped);
   CHECK(run.last_status.detail == "gave_up: no path");
   // Three attempts, one per replan period.
@@ -221,12 +221,13 @@ TEST_CASE("nav navigator gives up after its progress timeout when held back", "[
     const NavOutput out = nav.Step(t);
     CHECK(out.command.linear == 0.0);
     status = out.status;
-    if (status.outcome == TargetOutcome::kGaveUp) {
+    if (GaveUp(status.outcome)) {
       gave_up_at = t;
       break;
     }
   }
-  CHECK(status.detail.rfind("gave_up", 0) == 0);
+  CHECK(status.outcome == TargetOutcome::kGaveUpNoProgress);
+  CHECK(status.detail == "gave_up: no progress");
   CHECK(gave_up_at >= options.progress_timeout_s - 0.2);
   CHECK(gave_up_at < options.progress_timeout_s + 1.0);
 }
@@ -242,10 +243,12 @@ TEST_CASE("nav navigator states: waiting, stopped without target, failure when i
   NavOutput out = nav.Step(0.1);
   CHECK(out.status.state == NavState::kStopped);
   CHECK(out.status.detail == "no target");
+  CHECK(out.status.outcome == TargetOutcome::kNone);
   CHECK(out.command.linear == 0.0);
   nav.SetTarget(1, {3.2, 0.8}, 0.1);
   out = nav.Step(0.2);
   CHECK(out.status.state != NavState::kStopped);
+  CHECK(out.status.outcome == TargetOutcome::kActive);
   // Nothing new for longer than the input timeout: failure, and the robot stands still.
   out = nav.Step(0.1 + nav.options().input_timeout_s + 0.5);
   CHECK(out.status.state == NavState::kFailure);
@@ -257,6 +260,7 @@ TEST_CASE("nav navigator states: waiting, stopped without target, failure when i
   out = nav.Step(10.0);
   CHECK(out.status.state == NavState::kStopped);
   CHECK(out.status.outcome == TargetOutcome::kCancelled);
+  CHECK(out.status.detail == "cancelled");
 }
 
 TEST_CASE("nav navigator counts travel but not pose jumps", "[nav]") {
