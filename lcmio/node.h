@@ -65,25 +65,15 @@ class Node {
   // and the message dropped, so that bad input never takes the process down.
   template <typename Msg>
   void Subscribe(const std::string& channel, std::function<void(const Msg&)> handler) {
-    AddSubscription(channel, [this, channel, handler](const void* data, int size) {
-      Msg msg;
-      if (msg.decode(data, 0, size) < 0) {
-        NoteDecodeError(channel, size);
-        return;
-      }
-      if (msg.run_id != options_.run_id) {
-        NoteForeignRun(channel, msg.run_id);
-        return;
-      }
-      ++counters_.received;
-      Deliver(channel, [this, channel, handler, msg = std::move(msg)]() {
-        try {
-          handler(msg);
-        } catch (const std::exception& e) {
-          NoteHandlerError(channel, e.what());
-        }
-      });
-    });
+    SubscribeTyped<Msg>(channel, std::move(handler), /*hold_for_tick=*/true);
+  }
+
+  // Like Subscribe, but each message is handled as it arrives, also in lockstep: for a
+  // listener that publishes nothing from its handlers (the launcher's monitor), so that the
+  // messages sent after the run's last tick are handled too.
+  template <typename Msg>
+  void SubscribeUnheld(const std::string& channel, std::function<void(const Msg&)> handler) {
+    SubscribeTyped<Msg>(channel, std::move(handler), /*hold_for_tick=*/false);
   }
 
   // Like Subscribe, for a robot's own channel: a message whose `robot` field names another
@@ -145,6 +135,34 @@ class Node {
   lcm::LCM& lcm() { return *lcm_; }
 
  private:
+  template <typename Msg>
+  void SubscribeTyped(const std::string& channel, std::function<void(const Msg&)> handler,
+                      bool hold_for_tick) {
+    AddSubscription(channel, [this, channel, handler, hold_for_tick](const void* data, int size) {
+      Msg msg;
+      if (msg.decode(data, 0, size) < 0) {
+        NoteDecodeError(channel, size);
+        return;
+      }
+      if (msg.run_id != options_.run_id) {
+        NoteForeignRun(channel, msg.run_id);
+        return;
+      }
+      ++counters_.received;
+      auto call = [this, channel, handler, msg = std::move(msg)]() {
+        try {
+          handler(msg);
+        } catch (const std::exception& e) {
+          NoteHandlerError(channel, e.what());
+        }
+      };
+      if (hold_for_tick) {
+        Deliver(channel, std::move(call));
+      } else {
+        call();
+      }
+    });
+  }
   struct Subscription {
     std::function<void(const void*, int)> deliver;
   };
