@@ -83,16 +83,13 @@ RunMonitor::RunMonitor(const Config& config) : config_(config), robots_(config.r
     evaluator_options.unknown_is_wall = config.unknown_is_wall;
     evaluator_ = std::make_unique<RunEvaluator>(*config.floor_plan, starts, evaluator_options);
   }
-  for (const auto& robot : robots_) {
-    for (const std::string& channel : {lcmio::GroundTruthChannel(robot), lcmio::PoseChannel(robot),
-                                       lcmio::StatusChannel(robot), lcmio::MapChannel(robot)}) {
-      channel_to_robot_[channel] = robot;
-    }
-    tracks_[robot];
-  }
+  for (const auto& robot : robots_) tracks_[robot];
+  // Every message is counted (and logged) first, then handed to its channel's handler.
   node_->SubscribeRaw(".*", [this](const std::string& channel, const void* data, int size) {
-    Handle(channel, data, size);
+    Count(channel, data, size);
   });
+  SubscribeTeamChannels();
+  for (const auto& robot : robots_) SubscribeRobotChannels(robot);
   node_->OnTick([this](const mrslam::clock_tick_t& tick) {
     if (!tick_callback_) return;
     tick_callback_(tick.utime * 1e-6);
@@ -178,7 +175,7 @@ void RunMonitor::RecordTo(const std::string& log_path) {
   if (!log_->good()) throw std::runtime_error("cannot write LCM log " + log_path);
 }
 
-void RunMonitor::Handle(const std::string& channel, const void* data, int size) {
+void RunMonitor::Count(const std::string& channel, const void* data, int size) {
   int64_t utime = 0, run_id = 0;
   lcmio::PeekHeader(data, size, &utime, &run_id);
   std::lock_guard<std::mutex> lock(mutex_);
@@ -197,101 +194,93 @@ void RunMonitor::Handle(const std::string& channel, const void* data, int size) 
   ++stats.messages;
   stats.bytes += size;
   if (utime > last_utime_) last_utime_ = utime;
-  if (channel == lcmio::kFaultChannel) {
-    HandleFault(data, size);
-    return;
-  }
+  if (channel == lcmio::kFaultChannel) return;
   const auto drop_it = drops_.find(channel);
   if (drop_it != drops_.end()) {
     // Maps and statuses are full snapshots: the next one carries what the lost one did.
     drop_it->second.recovered += drop_it->second.outstanding;
     drop_it->second.outstanding = 0;
   }
-
-  if (channel == lcmio::kClockChannel) {
-    if (evaluator_ && utime * 1e-6 >= next_coverage_s_) {
-      SampleCoverage(utime * 1e-6);
-      next_coverage_s_ = utime * 1e-6 + config_.coverage_period_s;
-    }
-    return;
-  }
-  if (channel == lcmio::kMergedMapChannel) {
-    mrslam::occupancy_grid_t msg;
-    if (msg.decode(data, 0, size) >= 0) {
-      try {
-        merged_map_ = lcmio::GridFromMessage(msg, channel);
-        merged_group_ = msg.robot;
-        has_merged_map_ = true;
-      } catch (const std::exception&) {
-      }
-    }
-    return;
-  }
-  if (channel == lcmio::kMapTransformsChannel) {
-    mrslam::map_transform_set_t set;
-    if (set.decode(data, 0, size) >= 0) {
-      for (const auto& t : set.transforms) {
-        auto it = tracks_.find(t.robot);
-        if (it == tracks_.end()) continue;
-        it->second.merged = t.valid;
-        it->second.to_global = Rigid2(t.x, t.y, t.theta);
-        it->second.similarity = t.similarity;
-      }
-      UpdatePlacements(utime * 1e-6);
-    }
-    return;
-  }
-  if (channel == lcmio::kMergeAttemptChannel) {
-    mrslam::merge_attempt_t attempt;
-    if (attempt.decode(data, 0, size) >= 0) {
-      ++merge_attempts_;
-      merge_accepted_ += attempt.accepted ? 1 : 0;
-      merge_times_ms_.push_back(attempt.time_ms);
-    }
-    return;
-  }
-  if (channel == lcmio::kExplorationStatusChannel) {
-    mrslam::exploration_status_t status;
-    if (status.decode(data, 0, size) >= 0 && status.finished) {
-      exploration_finished_ = true;
-    }
-    return;
-  }
-  const auto robot_it = channel_to_robot_.find(channel);
-  if (robot_it == channel_to_robot_.end()) return;
-  RobotTrack& track = tracks_[robot_it->second];
-  if (channel == lcmio::GroundTruthChannel(robot_it->second)) {
-    mrslam::odometry_t truth;
-    if (truth.decode(data, 0, size) >= 0) {
-      track.ground_truth[truth.utime] = Rigid2(truth.x, truth.y, truth.theta);
-    }
-  } else if (channel == lcmio::PoseChannel(robot_it->second)) {
-    mrslam::pose2d_cov_t pose;
-    if (pose.decode(data, 0, size) >= 0) {
-      track.slam_pose[pose.utime] = Rigid2(pose.x, pose.y, pose.theta);
-    }
-  } else if (channel == lcmio::MapChannel(robot_it->second)) {
-    mrslam::occupancy_grid_t msg;
-    if (msg.decode(data, 0, size) >= 0) {
-      try {
-        track.map = lcmio::GridFromMessage(msg, channel);
-        track.has_map = true;
-      } catch (const std::exception&) {
-      }
-    }
-  } else if (channel == lcmio::StatusChannel(robot_it->second)) {
-    mrslam::robot_status_t status;
-    if (status.decode(data, 0, size) >= 0) {
-      track.last_state = status.state;
-      track.last_state_name = lcmio::RobotStateName(status.state);
-      track.dtrav = status.dtrav;
-    }
+  if (channel == lcmio::kClockChannel && evaluator_ && utime * 1e-6 >= next_coverage_s_) {
+    SampleCoverage(utime * 1e-6);
+    next_coverage_s_ = utime * 1e-6 + config_.coverage_period_s;
   }
 }
 
-void RunMonitor::HandleFault(const void* data, int size) {
-  mrslam::fault_t fault;
-  if (fault.decode(data, 0, size) < 0) return;
+// The handlers take the lock themselves: each runs after Count, in a call of its own.
+void RunMonitor::SubscribeTeamChannels() {
+  node_->SubscribeUnheld<mrslam::fault_t>(lcmio::kFaultChannel,
+                                          [this](const mrslam::fault_t& fault) {
+                                            std::lock_guard<std::mutex> lock(mutex_);
+                                            HandleFault(fault);
+                                          });
+  node_->SubscribeUnheld<mrslam::occupancy_grid_t>(
+      lcmio::kMergedMapChannel, [this](const mrslam::occupancy_grid_t& msg) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        try {
+          merged_map_ = lcmio::GridFromMessage(msg, lcmio::kMergedMapChannel);
+          merged_group_ = msg.robot;
+          has_merged_map_ = true;
+        } catch (const std::exception&) {
+        }
+      });
+  node_->SubscribeUnheld<mrslam::map_transform_set_t>(
+      lcmio::kMapTransformsChannel, [this](const mrslam::map_transform_set_t& set) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        for (const auto& t : set.transforms) {
+          auto it = tracks_.find(t.robot);
+          if (it == tracks_.end()) continue;
+          it->second.merged = t.valid;
+          it->second.to_global = Rigid2(t.x, t.y, t.theta);
+          it->second.similarity = t.similarity;
+        }
+        UpdatePlacements(set.utime * 1e-6);
+      });
+  node_->SubscribeUnheld<mrslam::merge_attempt_t>(lcmio::kMergeAttemptChannel,
+                                                  [this](const mrslam::merge_attempt_t& attempt) {
+                                                    std::lock_guard<std::mutex> lock(mutex_);
+                                                    ++merge_attempts_;
+                                                    merge_accepted_ += attempt.accepted ? 1 : 0;
+                                                    merge_times_ms_.push_back(attempt.time_ms);
+                                                  });
+  node_->SubscribeUnheld<mrslam::exploration_status_t>(
+      lcmio::kExplorationStatusChannel, [this](const mrslam::exploration_status_t& status) {
+        if (status.finished) exploration_finished_ = true;
+      });
+}
+
+void RunMonitor::SubscribeRobotChannels(const std::string& robot) {
+  RobotTrack* track = &tracks_.at(robot);
+  node_->SubscribeUnheld<mrslam::odometry_t>(
+      lcmio::GroundTruthChannel(robot), [this, track](const mrslam::odometry_t& truth) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        track->ground_truth[truth.utime] = Rigid2(truth.x, truth.y, truth.theta);
+      });
+  node_->SubscribeUnheld<mrslam::pose2d_cov_t>(
+      lcmio::PoseChannel(robot), [this, track](const mrslam::pose2d_cov_t& pose) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        track->slam_pose[pose.utime] = Rigid2(pose.x, pose.y, pose.theta);
+      });
+  const std::string map_channel = lcmio::MapChannel(robot);
+  node_->SubscribeUnheld<mrslam::occupancy_grid_t>(
+      map_channel, [this, track, map_channel](const mrslam::occupancy_grid_t& msg) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        try {
+          track->map = lcmio::GridFromMessage(msg, map_channel);
+          track->has_map = true;
+        } catch (const std::exception&) {
+        }
+      });
+  node_->SubscribeUnheld<mrslam::robot_status_t>(
+      lcmio::StatusChannel(robot), [this, track](const mrslam::robot_status_t& status) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        track->last_state = status.state;
+        track->last_state_name = lcmio::RobotStateName(status.state);
+        track->dtrav = status.dtrav;
+      });
+}
+
+void RunMonitor::HandleFault(const mrslam::fault_t& fault) {
   if (fault.kind == lcmio::kMessageCountsFault) {
     // A process's running totals, not an event: the last report replaces the one before.
     try {

@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mrslam/fault_t.hpp>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -109,10 +110,13 @@ class RunMonitor {
   std::string ProgressLine(double wall_elapsed_s) const;
 
  private:
-  void Handle(const std::string& channel, const void* data, int size);
+  // Every message of the run: bytes per channel, the log, the coverage samples at clock ticks.
+  void Count(const std::string& channel, const void* data, int size);
+  void SubscribeTeamChannels();
+  void SubscribeRobotChannels(const std::string& robot);
   // FAULTS: drops are counted per channel; everything else is kept as an event. Caller holds
   // mutex_.
-  void HandleFault(const void* data, int size);
+  void HandleFault(const mrslam::fault_t& fault);
   // Sends queued BYEs and faults; on the monitor's thread only (the Node is not thread-safe).
   void FlushOutbox(bool repeat_byes);
   // The team's knowledge placed in the world: the global map through its reference robot,
@@ -136,7 +140,6 @@ class RunMonitor {
   std::vector<double> merge_times_ms_;
   int merge_attempts_ = 0;
   int merge_accepted_ = 0;
-  std::map<std::string, std::string> channel_to_robot_;
   mutable std::mutex mutex_;
   std::map<std::string, ChannelStats> channels_;
   std::map<std::string, RobotTrack> tracks_;
