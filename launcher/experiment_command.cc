@@ -326,26 +326,34 @@ void AddExperimentOptions(CLI::App* command, ExperimentArgs* args) {
                     "Print the table as one JSON object on stdout (progress goes to stderr)");
 }
 
-int RunExperimentCommand(const ExperimentArgs& args, const std::string& bin_dir) {
-  sim::Scenario scenario;
+namespace {
+
+// The scenario and the teams to run; a non-zero exit code when either is bad input.
+int LoadExperiment(const ExperimentArgs& args, sim::Scenario* scenario,
+                   std::vector<std::vector<std::string>>* teams) {
   try {
-    scenario = sim::LoadScenario(args.scenario_path);
+    *scenario = sim::LoadScenario(args.scenario_path);
   } catch (const InputError& e) {
     std::cerr << "mrslam experiment: " << e.what() << "\n";
     return kExitBadInput;
   }
   std::vector<std::string> robot_names;
-  for (const auto& robot : scenario.robots) robot_names.push_back(robot.name);
-  std::vector<std::vector<std::string>> teams;
+  for (const auto& robot : scenario->robots) robot_names.push_back(robot.name);
   try {
     const bool default_counts = args.robot_counts.empty() && args.teams.empty();
-    teams = ResolveTeams(
+    *teams = ResolveTeams(
         robot_names, default_counts ? std::vector<int>{1, 2, 3} : args.robot_counts, args.teams);
   } catch (const InputError& e) {
     std::cerr << "mrslam experiment: " << args.scenario_path << ": " << e.what() << "\n";
     return kExitBadInput;
   }
-  const std::string out = args.out_dir.empty() ? "runs/experiment_" + scenario.name : args.out_dir;
+  return 0;
+}
+
+// Every policy x team x trial, each team with its own copy of the scenario in its folder.
+std::vector<Job> ListJobs(const ExperimentArgs& args, const sim::Scenario& scenario,
+                          const std::vector<std::vector<std::string>>& teams,
+                          const std::string& out) {
   std::vector<Job> jobs;
   for (const auto& policy : args.policies) {
     for (const auto& team : teams) {
@@ -358,36 +366,44 @@ int RunExperimentCommand(const ExperimentArgs& args, const std::string& bin_dir)
       }
     }
   }
-  std::ostream& progress = args.json ? std::cerr : std::cout;
-  progress << "mrslam experiment: " << jobs.size() << " runs, " << args.jobs << " at a time, in "
-           << out << "\n";
-  // Each run is its own `mrslam run` (its own port and run id), so runs never meet.
+  return jobs;
+}
+
+// Starts `mrslam run` of a job, its stdout into OUT_DIR.log.
+pid_t StartJob(const Job& job, const ExperimentArgs& args, const std::string& bin_dir) {
+  std::vector<std::string> argv = {
+      bin_dir + "/mrslam", "run",      job.scenario_file, "--quiet",
+      "--without",         "render",   "--seed",          std::to_string(job.seed),
+      "--policy",          job.policy, "--out",           job.out_dir};
+  if (args.time_limit) {
+    argv.push_back("--time-limit");
+    argv.push_back(std::to_string(*args.time_limit));
+  }
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string log = job.out_dir + ".log";
+    fs::create_directories(job.out_dir);
+    freopen(log.c_str(), "w", stdout);
+    std::vector<char*> c_argv;
+    for (auto& a : argv) c_argv.push_back(a.data());
+    c_argv.push_back(nullptr);
+    execv(c_argv[0], c_argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Runs the jobs, --jobs at a time, each its own `mrslam run` (its own port and run id), so
+// that runs never meet. Returns how many failed (an exit code other than 0 or 1).
+int RunJobs(const std::vector<Job>& jobs, const ExperimentArgs& args, const std::string& bin_dir,
+            std::ostream& progress) {
   std::map<pid_t, const Job*> running;
   size_t next = 0;
   int failures = 0;
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < args.jobs) {
       const Job& job = jobs[next++];
-      std::vector<std::string> argv = {
-          bin_dir + "/mrslam", "run",      job.scenario_file, "--quiet",
-          "--without",         "render",   "--seed",          std::to_string(job.seed),
-          "--policy",          job.policy, "--out",           job.out_dir};
-      if (args.time_limit) {
-        argv.push_back("--time-limit");
-        argv.push_back(std::to_string(*args.time_limit));
-      }
-      const pid_t pid = fork();
-      if (pid == 0) {
-        const std::string log = job.out_dir + ".log";
-        fs::create_directories(job.out_dir);
-        freopen(log.c_str(), "w", stdout);
-        std::vector<char*> c_argv;
-        for (auto& a : argv) c_argv.push_back(a.data());
-        c_argv.push_back(nullptr);
-        execv(c_argv[0], c_argv.data());
-        _exit(127);
-      }
-      running[pid] = &job;
+      running[StartJob(job, args, bin_dir)] = &job;
     }
     int status = 0;
     const pid_t done = wait(&status);
@@ -400,6 +416,11 @@ int RunExperimentCommand(const ExperimentArgs& args, const std::string& bin_dir)
              << ": exit " << code << "\n"
              << std::flush;
   }
+  return failures;
+}
+
+// The reports of the runs that wrote one.
+std::vector<nlohmann::json> ReadReports(const std::vector<Job>& jobs) {
   std::vector<nlohmann::json> reports;
   for (const auto& job : jobs) {
     std::ifstream in(job.out_dir + "/report.json");
@@ -411,12 +432,17 @@ int RunExperimentCommand(const ExperimentArgs& args, const std::string& bin_dir)
     } catch (const nlohmann::json::exception&) {
     }
   }
-  const std::vector<ExperimentRow> rows = SummariseExperiment(reports);
+  return reports;
+}
+
+// Writes OUT/table.csv and returns the Markdown table (written to OUT/table.md).
+std::string WriteTables(const std::vector<ExperimentRow>& rows, const std::string& scenario_name,
+                        const std::string& out) {
   std::ofstream csv(out + "/table.csv");
   csv << "policy,team,robots,runs,finished,mean_time_s,reduction_pct,t90_s,error_cm,merge_ms,"
          "coverage_min,distance_m\n";
   std::ostringstream md;
-  md << "# Experiment: " << scenario.name << "\n\n"
+  md << "# Experiment: " << scenario_name << "\n\n"
      << "| policy | team | robots | runs | finished | mean time (s) | reduction | T90 (s) | "
         "reconstruction error (cm) | merge time (ms) | min coverage | distance (m) |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -435,6 +461,23 @@ int RunExperimentCommand(const ExperimentArgs& args, const std::string& bin_dir)
   }
   md << "\n![mean exploration time](plot.png)\n";
   std::ofstream(out + "/table.md") << md.str();
+  return md.str();
+}
+
+}  // namespace
+
+int RunExperimentCommand(const ExperimentArgs& args, const std::string& bin_dir) {
+  sim::Scenario scenario;
+  std::vector<std::vector<std::string>> teams;
+  if (const int code = LoadExperiment(args, &scenario, &teams); code != 0) return code;
+  const std::string out = args.out_dir.empty() ? "runs/experiment_" + scenario.name : args.out_dir;
+  const std::vector<Job> jobs = ListJobs(args, scenario, teams, out);
+  std::ostream& progress = args.json ? std::cerr : std::cout;
+  progress << "mrslam experiment: " << jobs.size() << " runs, " << args.jobs << " at a time, in "
+           << out << "\n";
+  const int failures = RunJobs(jobs, args, bin_dir, progress);
+  const std::vector<ExperimentRow> rows = SummariseExperiment(ReadReports(jobs));
+  const std::string md = WriteTables(rows, scenario.name, out);
   if (!WriteBarPlot(rows, out + "/plot.png")) {
     std::cerr << "mrslam experiment: cannot write " << out << "/plot.png\n";
     return 1;
@@ -444,7 +487,7 @@ int RunExperimentCommand(const ExperimentArgs& args, const std::string& bin_dir)
     return failures == 0 ? 0 : 1;
   }
   std::cout << "\n"
-            << md.str() << "\nmrslam experiment: table in " << out << "/table.md, " << out
+            << md << "\nmrslam experiment: table in " << out << "/table.md, " << out
             << "/table.csv and " << out << "/plot.png\n";
   return failures == 0 ? 0 : 1;
 }
