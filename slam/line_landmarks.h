@@ -12,8 +12,8 @@ namespace slam {
 
 struct LineLandmarkOptions {
   bool enabled = true;  // off: the pose graph holds no wall landmarks
-  // Shorter pieces, or pieces of fewer returns, are not observed. Over seeds 1-32, office /
-  // MIT 31 ATEs were 2.80 / 2.49 cm with 0.5 m and 15, and 3.21 / 2.43 cm with 1 m and 30.
+  // Shorter pieces, or pieces of fewer returns, are not observed; doubling both minimums
+  // did worse on the benchmark (docs/decisions.md).
   double min_length = 0.5;  // m
   int min_points = 15;
   // A piece continues a landmark when its line is within max_angle of the landmark's, its

@@ -18,9 +18,8 @@ struct LoopClosureOptions {
   // Try a closure for every n-th node (the newest), so that the search stays off most scans.
   int every_n_nodes = 2;
   // Candidates are older than this many nodes (at 0.3 m / 0.15 rad per node, about 15 m of
-  // path), so that a closure links the present to a part of the map made much earlier (with
-  // 30, most closures tied nodes a few metres apart, which the front end already matches
-  // against each other, and the office ATE rose from 0.119 to 0.145 m over seeds 5-8)...
+  // path), so that a closure links the present to a part of the map made much earlier,
+  // not to nodes a few metres back that the front end already matches against...
   int min_node_gap = 60;
   // ...and lie within this distance of the newest node's pose (their optimised poses).
   double search_radius = 2.0;  // m

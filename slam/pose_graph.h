@@ -11,10 +11,8 @@ namespace slam {
 
 struct PoseGraphOptions {
   // Gauss-Newton iterations per Optimize(); it stops earlier once a step moves no pose by
-  // more than the thresholds. A tenth of a millimetre and 10 µrad are far below what the
-  // scans resolve: with thresholds ten times smaller a call took 7.3 iterations instead of
-  // 4.7 (the office, seed 1) and the bench's office run 23 s instead of 17 s, for no change
-  // in ATE beyond the seeds' spread (slam/README.md, session 9).
+  // more than the thresholds, which lie far below what the scans resolve, so tighter ones
+  // only cost iterations (docs/decisions.md).
   int max_iterations = 15;
   double min_translation_step = 1e-4;  // m
   double min_angle_step = 1e-5;        // rad

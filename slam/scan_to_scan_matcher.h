@@ -37,8 +37,8 @@ struct ScanToScanMatcherOptions {
   // Returns are moved onto their fitted line (along its normal) before matching, for the
   // reference line's position and for the query's own return: the fit averages the noise of
   // its neighbours. Their weights still use the raw range noise (neighbouring fits share
-  // returns, so their errors are correlated). On the office it cut the ATE from 0.067 to
-  // about 0.04 m (seeds 1-8).
+  // returns, so their errors are correlated). It helps on raw scans; after the line
+  // smoother it only bends corners (SlamProcessor turns it off).
   bool fit_returns_to_lines = true;
   // Range noise of the laser (standard deviation = constant + fraction * range), which
   // weighs each point-to-line residual by both returns' noise.
@@ -58,8 +58,8 @@ struct ScanToScanMatcherOptions {
 // One scan prepared for point-to-line matching: its returns (robot frame, in beam order),
 // their normals (zero where no line fits) and a bucket grid over the returns with a normal.
 struct PreparedScan {
-  // The returns, as measured: correspondences are searched among these. Searching among the
-  // fitted ones instead cost MIT 31 1.1 cm of ATE over seeds 1-8.
+  // The returns, as measured: correspondences are searched among these, which did better
+  // on the benchmark than searching among the fitted ones (docs/decisions.md).
   std::vector<Eigen::Vector2d> points;
   // What the residuals use: each return moved onto its fitted line when
   // fit_returns_to_lines, the return itself otherwise.

@@ -32,18 +32,13 @@ struct LocalConstraintOptions {
   int min_node_gap = 2;        // the previous node is tied by the sequential constraint
   int max_per_node = 6;        // spread evenly over the candidates' ages, oldest first
   // The information is the matcher's (from the raw range noise, and scaled down when its
-  // residuals exceed it), times this; under the graph's Cauchy loss. With the wall
-  // landmarks (SlamOptions::line_landmarks), over seeds 1-32, office / MIT 31 ATEs were
-  // 3.21 / 2.43 cm with 1 and 3.22 / 2.97 cm with 2. Without them 2 was best: over seeds
-  // 1-16, 0.038 / 0.025 m with 2, 0.033 / 0.035 m with 4; over seeds 1-8, 0.037 / 0.030 m
-  // with 1 and 0.039 / 0.036 m with 8 (the value before the smoother).
+  // residuals exceed it), times this; under the graph's Cauchy loss. 1 suits the graph with
+  // wall landmarks; without them 2 did better (docs/decisions.md).
   double information_scale = 1.0;
   ScanToScanMatcherOptions matcher = MatcherForSmoothedScans();  // the scan-to-scan matcher
 
   // The line smoother (SlamOptions::line_smoother) has already put wall returns on their
-  // lines; fitting the rest (corners, clutter) to local lines only bends them. Over seeds
-  // 1-8 with the smoother, the fit on gave office / MIT 31 ATEs of 0.027 / 0.044 m, off
-  // 0.033 / 0.035 m.
+  // lines; fitting the rest (corners, clutter) to local lines only bends them.
   static ScanToScanMatcherOptions MatcherForSmoothedScans() {
     ScanToScanMatcherOptions options;
     options.fit_returns_to_lines = false;
@@ -82,7 +77,7 @@ struct SlamOptions {
   double max_foreground_cluster_width = 0.36;  // m, a robot's diameter (2 x 0.177 m)
   double foreground_cluster_jump = 0.3;        // m
   // Wall returns moved along their beams onto their wall's line, before anything else
-  // sees the scan (slam/README.md, "Line smoothing"). Off: the raw ranges.
+  // sees the scan (slam/README.md, "Pipeline"). Off: the raw ranges.
   ScanLineSmootherOptions line_smoother;
   // Scans with fewer valid returns are degenerate: skipped and counted.
   int min_valid_returns = 20;
@@ -105,11 +100,7 @@ struct SlamOptions {
   // larger than its nominal size) stops pulling every match the same way through the
   // prior. The fit starts at factor 1 with the weight of calibration_prior_m of
   // translation and calibration_prior_rad of rotation; the factors stay within
-  // [1 / calibration_max_scale, calibration_max_scale]. Over seeds 1-8 it cut the mean ATE
-  // from 0.168 to 0.127 m on the office and from 0.085 to 0.067 m on MIT 31 (a prior of
-  // 1.0 was worse on the office, 0.1 worse on both). On by default since the merger's
-  // consistency check was tightened (it had joined the look-alike maps of
-  // scenarios/two_buildings.yaml with it on).
+  // [1 / calibration_max_scale, calibration_max_scale], so that a bad fit cannot run away.
   bool calibrate_odometry = true;
   double calibration_prior_m = 0.3;    // m
   double calibration_prior_rad = 0.3;  // rad
