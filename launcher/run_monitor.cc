@@ -454,18 +454,17 @@ std::string RunMonitor::ProgressLine(double wall_elapsed_s) const {
   return out.str();
 }
 
-nlohmann::json RunMonitor::Summary(double sim_seconds) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (evaluator_) SampleCoverage(sim_seconds);
-  nlohmann::json json;
-  const double seconds = std::max(sim_seconds, 1e-9);
+nlohmann::json RunMonitor::ChannelsJson(double seconds) const {
   nlohmann::json channels = nlohmann::json::object();
   for (const auto& [name, stats] : channels_) {
     channels[name] = {{"messages", stats.messages},
                       {"bytes", stats.bytes},
                       {"kbps", stats.bytes / 1000.0 / seconds}};
   }
-  json["channels"] = channels;
+  return channels;
+}
+
+nlohmann::json RunMonitor::RobotsJson(double seconds) const {
   nlohmann::json robots = nlohmann::json::object();
   for (const auto& robot : robots_) {
     const RobotTrack& track = tracks_.at(robot);
@@ -480,34 +479,37 @@ nlohmann::json RunMonitor::Summary(double sim_seconds) {
                                                : nlohmann::json(track.last_state_name);
     robots[robot] = r;
   }
-  json["robots"] = robots;
-  // Coverage, T90 and reconstruction error, from the final sample and the series.
-  if (evaluator_ && !coverage_.empty()) {
-    json["coverage"] = coverage_.back().team;
-    json["t90_s"] = nullptr;
-    for (const auto& sample : coverage_) {
-      if (sample.team >= 0.9) {
-        json["t90_s"] = sample.time_s;
-        break;
-      }
-    }
-    const double error = evaluator_->ReconstructionError(TeamMaps());
-    json["reconstruction_error_m"] = error >= 0 ? nlohmann::json(error) : nlohmann::json(nullptr);
-    nlohmann::json series = nlohmann::json::array();
-    for (const auto& sample : coverage_) {
-      series.push_back({{"t", sample.time_s}, {"team", sample.team}, {"robots", sample.per_robot}});
-    }
-    json["coverage_series"] = series;
-    for (size_t i = 0; i < robots_.size(); ++i) {
-      json["robots"][robots_[i]]["coverage"] = coverage_.back().per_robot[i];
-      json["robots"][robots_[i]]["merged"] = tracks_.at(robots_[i]).merged;
+  return robots;
+}
+
+void RunMonitor::AddCoverage(nlohmann::json* json) const {
+  (*json)["coverage"] = coverage_.back().team;
+  (*json)["t90_s"] = nullptr;
+  for (const auto& sample : coverage_) {
+    if (sample.team >= 0.9) {
+      (*json)["t90_s"] = sample.time_s;
+      break;
     }
   }
+  const double error = evaluator_->ReconstructionError(TeamMaps());
+  (*json)["reconstruction_error_m"] = error >= 0 ? nlohmann::json(error) : nlohmann::json(nullptr);
+  nlohmann::json series = nlohmann::json::array();
+  for (const auto& sample : coverage_) {
+    series.push_back({{"t", sample.time_s}, {"team", sample.team}, {"robots", sample.per_robot}});
+  }
+  (*json)["coverage_series"] = series;
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    (*json)["robots"][robots_[i]]["coverage"] = coverage_.back().per_robot[i];
+    (*json)["robots"][robots_[i]]["merged"] = tracks_.at(robots_[i]).merged;
+  }
+}
+
+nlohmann::json RunMonitor::AddPlacementsAndMerge(nlohmann::json* json) const {
   int wrong_ever = 0, wrong_now = 0;
   for (const auto& robot : robots_) {
     const RobotTrack& t = tracks_.at(robot);
     const auto or_null = [](double v) { return v >= 0 ? nlohmann::json(v) : nlohmann::json(); };
-    nlohmann::json& r = json["robots"][robot];
+    nlohmann::json& r = (*json)["robots"][robot];
     r["placement_error_m"] = or_null(t.placement.distance_m);
     r["placement_error_deg"] = or_null(t.placement.angle_deg);
     r["placement_error_max_m"] = or_null(t.max_placement_error_m);
@@ -518,16 +520,17 @@ nlohmann::json RunMonitor::Summary(double sim_seconds) {
   }
   std::vector<double> times = merge_times_ms_;
   std::sort(times.begin(), times.end());
-  json["merge"] = {
-      {"attempts", merge_attempts_},
-      {"accepted", merge_accepted_},
-      {"median_ms",
-       times.empty() ? nlohmann::json(nullptr) : nlohmann::json(times[times.size() / 2])},
-      {"max_ms", times.empty() ? nlohmann::json(nullptr) : nlohmann::json(times.back())},
-      {"global_group", merged_group_},
-      {"wrong_merges", wrong_ever},
-      {"wrong_at_end", wrong_now}};
-  json["foreign_messages"] = node_->counters().foreign_run;
+  return {{"attempts", merge_attempts_},
+          {"accepted", merge_accepted_},
+          {"median_ms",
+           times.empty() ? nlohmann::json(nullptr) : nlohmann::json(times[times.size() / 2])},
+          {"max_ms", times.empty() ? nlohmann::json(nullptr) : nlohmann::json(times.back())},
+          {"global_group", merged_group_},
+          {"wrong_merges", wrong_ever},
+          {"wrong_at_end", wrong_now}};
+}
+
+nlohmann::json RunMonitor::MessagesJson() const {
   uint64_t dropped = 0, recovered = 0;
   nlohmann::json by_channel = nlohmann::json::object();
   for (const auto& [channel, d] : drops_) {
@@ -547,14 +550,28 @@ nlohmann::json RunMonitor::Summary(double sim_seconds) {
     total.handler_errors += c.handler_errors;
     total.wrong_robot += c.wrong_robot;
   }
-  json["messages"] = {{"dropped", dropped},
-                      {"recovered", recovered},
-                      {"by_channel", by_channel},
-                      {"undecodable", total.decode_errors},
-                      {"foreign_run", total.foreign_run},
-                      {"handler_errors", total.handler_errors},
-                      {"wrong_robot", total.wrong_robot},
-                      {"by_process", by_process}};
+  return {{"dropped", dropped},
+          {"recovered", recovered},
+          {"by_channel", by_channel},
+          {"undecodable", total.decode_errors},
+          {"foreign_run", total.foreign_run},
+          {"handler_errors", total.handler_errors},
+          {"wrong_robot", total.wrong_robot},
+          {"by_process", by_process}};
+}
+
+nlohmann::json RunMonitor::Summary(double sim_seconds) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (evaluator_) SampleCoverage(sim_seconds);
+  nlohmann::json json;
+  const double seconds = std::max(sim_seconds, 1e-9);
+  json["channels"] = ChannelsJson(seconds);
+  json["robots"] = RobotsJson(seconds);
+  // Coverage, T90 and reconstruction error, from the final sample and the series.
+  if (evaluator_ && !coverage_.empty()) AddCoverage(&json);
+  json["merge"] = AddPlacementsAndMerge(&json);
+  json["foreign_messages"] = node_->counters().foreign_run;
+  json["messages"] = MessagesJson();
   json["faults"] = fault_events_;
   return json;
 }

@@ -125,6 +125,13 @@ class RunMonitor {
   void SampleCoverage(double time_s);
   // Scores every robot's placement against ground truth. Caller holds mutex_.
   void UpdatePlacements(double time_s);
+  // The parts of Summary; the caller holds mutex_.
+  nlohmann::json ChannelsJson(double seconds) const;
+  nlohmann::json RobotsJson(double seconds) const;
+  void AddCoverage(nlohmann::json* summary) const;  // needs a coverage sample
+  // Adds each robot's placement errors to summary and returns the merge figures.
+  nlohmann::json AddPlacementsAndMerge(nlohmann::json* summary) const;
+  nlohmann::json MessagesJson() const;
 
   std::unique_ptr<lcmio::Node> node_;
   std::unique_ptr<lcm::LogFile> log_;
