@@ -211,6 +211,90 @@ bool CheckLogTeam(const Section& top, const YAML::Node& robots) {
   return logs != 0;
 }
 
+YAML::Node LoadScenarioYaml(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path + ": cannot read scenario file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": invalid YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw InputError(path + ": expected a mapping at the top level");
+  return root;
+}
+
+void ReadHeader(Section* top, Scenario* scenario) {
+  scenario->name = top->Required<std::string>("name", "a scenario name");
+  top->Optional("time_limit", &scenario->time_limit, "a number of simulated seconds");
+  CheckPositive(*top, "time_limit", scenario->time_limit);
+  top->Optional("seed", &scenario->seed, "a non-negative integer");
+}
+
+// The sections the simulator itself reads: laser, robot body, odometry noise and clock.
+void ReadSimulatorSections(const std::string& path, Section* top, Scenario* scenario) {
+  ReadLaser(Section(path, "laser", top->Raw("laser")), &scenario->laser);
+  ReadRobot(Section(path, "robot", top->Raw("robot")), &scenario->robot);
+  ReadOdometryNoise(Section(path, "odometry_noise", top->Raw("odometry_noise")),
+                    &scenario->odometry_noise);
+  ReadSim(Section(path, "sim", top->Raw("sim")), &scenario->sim);
+}
+
+// Each module reads its own section; here they are only checked to be mappings and kept.
+void KeepModuleSections(Section* top, Scenario* scenario) {
+  for (const char* owned :
+       {"slam", "merge", "nav", "decide", "faults", "render", "launcher", "logplay"}) {
+    const YAML::Node node = top->Raw(owned);
+    if (node && !node.IsMap()) top->Fail(owned, "a mapping");
+  }
+  scenario->slam = top->Raw("slam");
+  scenario->merge = top->Raw("merge");
+  scenario->nav = top->Raw("nav");
+  scenario->decide = top->Raw("decide");
+  scenario->faults = top->Raw("faults");
+  scenario->render = top->Raw("render");
+  scenario->launcher = top->Raw("launcher");
+  scenario->logplay = top->Raw("logplay");
+}
+
+void CheckUniqueName(const Section& top, size_t index, const std::string& name,
+                     std::set<std::string>* names) {
+  const std::string key = "robots[" + std::to_string(index) + "].name";
+  std::string upper = name;
+  for (char& c : upper) c = static_cast<char>(std::toupper(c));
+  if (!names->insert(upper).second) {
+    top.Fail(key, "a unique robot name; '" + name +
+                      "' is used twice (names are "
+                      "compared case-insensitively, as channel names are upper case)");
+  }
+}
+
+void CheckStartInFreeSpace(const Section& top, size_t index, const ScenarioRobot& spec,
+                           const Scenario& scenario) {
+  const std::string problem =
+      spec.is_log() ? ""
+                    : CheckStartPosition(scenario.floor_plan, spec.start.translation(),
+                                         scenario.robot.radius, scenario.sim.unknown_is_wall);
+  if (!problem.empty()) {
+    std::ostringstream expected;
+    expected << "a start pose in free space; (" << spec.start.x() << ", " << spec.start.y()
+             << ") is " << problem;
+    top.Fail("robots[" + std::to_string(index) + "].pose", expected.str());
+  }
+}
+
+// Needs the floor plan, robot radius and sim options read first, for the start checks.
+void ReadRobots(const std::string& path, const Section& top, const YAML::Node& robots,
+                Scenario* scenario) {
+  std::set<std::string> names;
+  for (size_t i = 0; i < robots.size(); ++i) {
+    ScenarioRobot spec = ReadRobotSpec(path, i, robots[i]);
+    CheckUniqueName(top, i, spec.name, &names);
+    CheckStartInFreeSpace(top, i, spec, *scenario);
+    scenario->robots.push_back(std::move(spec));
+  }
+}
+
 }  // namespace
 
 std::string CheckStartPosition(const OccupancyGrid& floor_plan, const Eigen::Vector2d& position,
@@ -246,71 +330,18 @@ std::string DataDirectory() { return mrslam::DataDirectory(MRSLAM_DEFAULT_DATA_D
 Scenario LoadScenario(const std::string& path) {
   Scenario scenario;
   scenario.path = path;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path + ": cannot read scenario file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ": invalid YAML: " + e.what());
-  }
-  if (!root.IsMap()) throw InputError(path + ": expected a mapping at the top level");
+  const YAML::Node root = LoadScenarioYaml(path);
   Section top(path, "", root);
-
-  scenario.name = top.Required<std::string>("name", "a scenario name");
-  top.Optional("time_limit", &scenario.time_limit, "a number of simulated seconds");
-  CheckPositive(top, "time_limit", scenario.time_limit);
-  top.Optional("seed", &scenario.seed, "a non-negative integer");
-
+  ReadHeader(&top, &scenario);
   const YAML::Node robots = top.Raw("robots");
   if (!robots) top.Fail("robots", "a list of robots (missing)");
   if (!robots.IsSequence() || robots.size() == 0) top.Fail("robots", "a non-empty list of robots");
   const bool log_team = CheckLogTeam(top, robots);
   const YAML::Node plan_node = top.Raw("floor_plan");
   if (plan_node || !log_team) ReadFloorPlan(path, top, plan_node, &scenario);
-
-  ReadLaser(Section(path, "laser", top.Raw("laser")), &scenario.laser);
-  ReadRobot(Section(path, "robot", top.Raw("robot")), &scenario.robot);
-  ReadOdometryNoise(Section(path, "odometry_noise", top.Raw("odometry_noise")),
-                    &scenario.odometry_noise);
-  ReadSim(Section(path, "sim", top.Raw("sim")), &scenario.sim);
-  for (const char* owned :
-       {"slam", "merge", "nav", "decide", "faults", "render", "launcher", "logplay"}) {
-    const YAML::Node node = top.Raw(owned);
-    if (node && !node.IsMap()) top.Fail(owned, "a mapping");
-  }
-  scenario.slam = top.Raw("slam");
-  scenario.merge = top.Raw("merge");
-  scenario.nav = top.Raw("nav");
-  scenario.decide = top.Raw("decide");
-  scenario.faults = top.Raw("faults");
-  scenario.render = top.Raw("render");
-  scenario.launcher = top.Raw("launcher");
-  scenario.logplay = top.Raw("logplay");
-
-  std::set<std::string> names;
-  for (size_t i = 0; i < robots.size(); ++i) {
-    ScenarioRobot spec = ReadRobotSpec(path, i, robots[i]);
-    const std::string key = "robots[" + std::to_string(i) + "].name";
-    std::string upper = spec.name;
-    for (char& c : upper) c = static_cast<char>(std::toupper(c));
-    if (!names.insert(upper).second) {
-      top.Fail(key, "a unique robot name; '" + spec.name +
-                        "' is used twice (names are "
-                        "compared case-insensitively, as channel names are upper case)");
-    }
-    const std::string problem =
-        spec.is_log() ? ""
-                      : CheckStartPosition(scenario.floor_plan, spec.start.translation(),
-                                           scenario.robot.radius, scenario.sim.unknown_is_wall);
-    if (!problem.empty()) {
-      std::ostringstream expected;
-      expected << "a start pose in free space; (" << spec.start.x() << ", " << spec.start.y()
-               << ") is " << problem;
-      top.Fail("robots[" + std::to_string(i) + "].pose", expected.str());
-    }
-    scenario.robots.push_back(std::move(spec));
-  }
+  ReadSimulatorSections(path, &top, &scenario);
+  KeepModuleSections(&top, &scenario);
+  ReadRobots(path, top, robots, &scenario);
   std::vector<std::string> robot_names;
   for (const auto& r : scenario.robots) robot_names.push_back(r.name);
   scenario.fault_options = ParseFaults(path, scenario.faults, scenario.launcher, robot_names);
