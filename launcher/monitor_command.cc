@@ -95,6 +95,7 @@ class MonitorView {
         try {
           refused_[fault.source] = lcmio::CountsFromJson(fault.detail, channel);
         } catch (const std::exception&) {
+          ++undecodable_;  // a report that is not counts JSON is shown as such, not lost
         }
         return;
       }

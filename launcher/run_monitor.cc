@@ -217,12 +217,10 @@ void RunMonitor::SubscribeTeamChannels() {
   node_->SubscribeUnheld<mrslam::occupancy_grid_t>(
       lcmio::kMergedMapChannel, [this](const mrslam::occupancy_grid_t& msg) {
         std::lock_guard<std::mutex> lock(mutex_);
-        try {
-          merged_map_ = lcmio::GridFromMessage(msg, lcmio::kMergedMapChannel);
-          merged_group_ = msg.robot;
-          has_merged_map_ = true;
-        } catch (const std::exception&) {
-        }
+        // A bad grid throws: the subscription counts it (handler_errors) and drops it.
+        merged_map_ = lcmio::GridFromMessage(msg, lcmio::kMergedMapChannel);
+        merged_group_ = msg.robot;
+        has_merged_map_ = true;
       });
   node_->SubscribeUnheld<mrslam::map_transform_set_t>(
       lcmio::kMapTransformsChannel, [this](const mrslam::map_transform_set_t& set) {
@@ -265,11 +263,9 @@ void RunMonitor::SubscribeRobotChannels(const std::string& robot) {
   node_->SubscribeUnheld<mrslam::occupancy_grid_t>(
       map_channel, [this, track, map_channel](const mrslam::occupancy_grid_t& msg) {
         std::lock_guard<std::mutex> lock(mutex_);
-        try {
-          track->map = lcmio::GridFromMessage(msg, map_channel);
-          track->has_map = true;
-        } catch (const std::exception&) {
-        }
+        // A bad grid throws: the subscription counts it (handler_errors) and drops it.
+        track->map = lcmio::GridFromMessage(msg, map_channel);
+        track->has_map = true;
       });
   node_->SubscribeUnheld<mrslam::robot_status_t>(
       lcmio::StatusChannel(robot), [this, track](const mrslam::robot_status_t& status) {
@@ -283,11 +279,8 @@ void RunMonitor::SubscribeRobotChannels(const std::string& robot) {
 void RunMonitor::HandleFault(const mrslam::fault_t& fault) {
   if (fault.kind == lcmio::kMessageCountsFault) {
     // A process's running totals, not an event: the last report replaces the one before.
-    try {
-      process_counts_[fault.source] = lcmio::CountsFromJson(fault.detail, lcmio::kFaultChannel);
-    } catch (const std::exception& e) {
-      std::cerr << "mrslam run: " << e.what() << "\n";
-    }
+    // A bad report throws: the subscription counts it (handler_errors) and drops it.
+    process_counts_[fault.source] = lcmio::CountsFromJson(fault.detail, lcmio::kFaultChannel);
     return;
   }
   if (fault.kind == "message_dropped") {

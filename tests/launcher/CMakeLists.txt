@@ -1,4 +1,5 @@
-mrslam_add_catch_test(launcher_tools_test tools SOURCES monitor_test.cc NETNS)
+mrslam_add_catch_test(launcher_tools_test tools SOURCES monitor_test.cc run_monitor_test.cc
+  LIBS mrslam_launcher NETNS)
 add_dependencies(launcher_tools_test mrslam mrslam-sim mrslam_lcmtypes_jar mrslam_spy_jar)
 mrslam_add_catch_test(launcher_evaluator_test tools SOURCES run_evaluator_test.cc log_maps_test.cc
   experiment_command_test.cc report_writer_test.cc
