@@ -127,73 +127,83 @@ class RenderProcess {
 
  private:
   void Subscribe() {
-    for (const RunRobot& robot : run_->robots()) {
-      const std::string r = robot.name;
-      node_->Subscribe<mrslam::odometry_t>(
-          lcmio::GroundTruthChannel(r), [this, r](const mrslam::odometry_t& m) {
-            if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.theta)) {
-              throw InputError(lcmio::GroundTruthChannel(r) + ": non-finite pose");
-            }
-            run_->SetTruePose(r, Rigid2(m.x, m.y, m.theta));
-          });
-      node_->Subscribe<mrslam::laser_scan_t>(
-          lcmio::ScanChannel(r), [this, r](const mrslam::laser_scan_t& m) {
-            run_->SetScan(r, m.angle_min, m.angle_increment, m.range_max, m.ranges);
-          });
-      node_->Subscribe<mrslam::robot_status_t>(lcmio::StatusChannel(r),
-                                               [this, r](const mrslam::robot_status_t& m) {
-                                                 run_->SetState(r, lcmio::RobotStateName(m.state));
-                                               });
-      node_->Subscribe<mrslam::path2d_t>(lcmio::PathChannel(r),
-                                         [this, r](const mrslam::path2d_t& m) {
-                                           std::vector<Eigen::Vector2d> points;
-                                           const size_t n = std::min(m.xs.size(), m.ys.size());
-                                           for (size_t i = 0; i < n; ++i)
-                                             points.emplace_back(m.xs[i], m.ys[i]);
-                                           run_->SetPath(r, points);
-                                         });
-      node_->Subscribe<mrslam::nav_target_t>(lcmio::TargetChannel(r),
-                                             [this, r](const mrslam::nav_target_t& m) {
-                                               if (m.cancel) {
-                                                 run_->ClearTarget(r);
-                                               } else {
-                                                 run_->SetTarget(r, Eigen::Vector2d(m.x, m.y));
-                                               }
-                                             });
-    }
-    node_->Subscribe<mrslam::frontier_set_t>(
-        lcmio::kFrontiersChannel, [this](const mrslam::frontier_set_t& m) {
-          std::vector<Eigen::Vector2d> centroids;
-          std::vector<int> sizes;
-          const size_t n = std::min({m.xs.size(), m.ys.size(), m.sizes.size()});
-          for (size_t i = 0; i < n; ++i) {
-            centroids.emplace_back(m.xs[i], m.ys[i]);
-            sizes.push_back(m.sizes[i]);
+    for (const RunRobot& robot : run_->robots()) SubscribeRobot(robot.name);
+    SubscribeTeam();
+    node_->OnTick([this](const mrslam::clock_tick_t& tick) { OnTick(tick.utime * 1e-6); });
+  }
+
+  // The channels of one robot: its true pose, scan, state, path and target.
+  void SubscribeRobot(const std::string& r) {
+    node_->Subscribe<mrslam::odometry_t>(
+        lcmio::GroundTruthChannel(r), [this, r](const mrslam::odometry_t& m) {
+          if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.theta)) {
+            throw InputError(lcmio::GroundTruthChannel(r) + ": non-finite pose");
           }
-          run_->SetFrontiers(m.map, centroids, sizes, resolution_, m.utime * 1e-6);
+          run_->SetTruePose(r, Rigid2(m.x, m.y, m.theta));
         });
+    node_->Subscribe<mrslam::laser_scan_t>(
+        lcmio::ScanChannel(r), [this, r](const mrslam::laser_scan_t& m) {
+          run_->SetScan(r, m.angle_min, m.angle_increment, m.range_max, m.ranges);
+        });
+    node_->Subscribe<mrslam::robot_status_t>(lcmio::StatusChannel(r),
+                                             [this, r](const mrslam::robot_status_t& m) {
+                                               run_->SetState(r, lcmio::RobotStateName(m.state));
+                                             });
+    node_->Subscribe<mrslam::path2d_t>(lcmio::PathChannel(r), [this, r](const mrslam::path2d_t& m) {
+      std::vector<Eigen::Vector2d> points;
+      const size_t n = std::min(m.xs.size(), m.ys.size());
+      for (size_t i = 0; i < n; ++i) points.emplace_back(m.xs[i], m.ys[i]);
+      run_->SetPath(r, points);
+    });
+    node_->Subscribe<mrslam::nav_target_t>(lcmio::TargetChannel(r),
+                                           [this, r](const mrslam::nav_target_t& m) {
+                                             if (m.cancel) {
+                                               run_->ClearTarget(r);
+                                             } else {
+                                               run_->SetTarget(r, Eigen::Vector2d(m.x, m.y));
+                                             }
+                                           });
+  }
+
+  // The channels shared by the team: frontiers, merged map, map transforms and merge attempts.
+  void SubscribeTeam() {
+    node_->Subscribe<mrslam::frontier_set_t>(
+        lcmio::kFrontiersChannel, [this](const mrslam::frontier_set_t& m) { OnFrontiers(m); });
     node_->Subscribe<mrslam::occupancy_grid_t>(
         lcmio::kMergedMapChannel, [this](const mrslam::occupancy_grid_t& m) {
           run_->SetMergedMap(lcmio::GridFromMessage(m, lcmio::kMergedMapChannel), m.robot);
         });
     node_->Subscribe<mrslam::map_transform_set_t>(
-        lcmio::kMapTransformsChannel, [this](const mrslam::map_transform_set_t& m) {
-          std::vector<GroupTransform> transforms;
-          for (const auto& t : m.transforms) {
-            GroupTransform g;
-            g.robot = t.robot;
-            g.group = t.group;
-            g.valid = t.valid && std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.theta);
-            if (g.valid) g.map_to_global = Rigid2(t.x, t.y, t.theta);
-            transforms.push_back(g);
-          }
-          run_->SetTransforms(transforms);
-        });
+        lcmio::kMapTransformsChannel,
+        [this](const mrslam::map_transform_set_t& m) { OnTransforms(m); });
     node_->Subscribe<mrslam::merge_attempt_t>(
         lcmio::kMergeAttemptChannel, [this](const mrslam::merge_attempt_t& m) {
           run_->NoteMergeAttempt(m.map_a, m.map_b, m.accepted, m.reason);
         });
-    node_->OnTick([this](const mrslam::clock_tick_t& tick) { OnTick(tick.utime * 1e-6); });
+  }
+
+  void OnFrontiers(const mrslam::frontier_set_t& m) {
+    std::vector<Eigen::Vector2d> centroids;
+    std::vector<int> sizes;
+    const size_t n = std::min({m.xs.size(), m.ys.size(), m.sizes.size()});
+    for (size_t i = 0; i < n; ++i) {
+      centroids.emplace_back(m.xs[i], m.ys[i]);
+      sizes.push_back(m.sizes[i]);
+    }
+    run_->SetFrontiers(m.map, centroids, sizes, resolution_, m.utime * 1e-6);
+  }
+
+  void OnTransforms(const mrslam::map_transform_set_t& m) {
+    std::vector<GroupTransform> transforms;
+    for (const auto& t : m.transforms) {
+      GroupTransform g;
+      g.robot = t.robot;
+      g.group = t.group;
+      g.valid = t.valid && std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.theta);
+      if (g.valid) g.map_to_global = Rigid2(t.x, t.y, t.theta);
+      transforms.push_back(g);
+    }
+    run_->SetTransforms(transforms);
   }
 
   void OnTick(double t) {
