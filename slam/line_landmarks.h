@@ -51,6 +51,11 @@ class LineLandmarkAssociator {
     double low, high;  // along the line's direction (-sin phi, cos phi)
   };
 
+  // The graph line that a piece from `first` to `last` (map frame, normal angle phi)
+  // continues: the closest one within the association limits, or -1.
+  int FindContinuedLine(const Eigen::Vector2d& first, const Eigen::Vector2d& last, double phi,
+                        const PoseGraph& graph) const;
+
   LineLandmarkOptions options_;
   std::vector<Extent> extents_;  // per graph line
 };
