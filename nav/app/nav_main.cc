@@ -135,43 +135,60 @@ class NavProcess {
     if (first_tick_s_ < 0.0) first_tick_s_ = t;
     MaybeExploreAlone(t);
     const NavOutput out = navigator_.Step(t);
-    if (out.status.target_id >= kFirstOwnTargetId && !out.status.has_target &&
-        out.status.target_id != last_outcome_id_) {
-      last_outcome_id_ = out.status.target_id;
-      if (GaveUp(out.status.outcome)) explorer_.Blacklist(out.status.target);
-      if (out.status.outcome == TargetOutcome::kReached) last_reached_ = out.status.target;
-    }
+    NoteOwnTargetOutcome(out.status);
+    PublishCommand(tick, out.command);
+    PublishStatus(tick, out.status);
+    PublishPathIfChanged(tick);
+  }
 
+  // Once per target this process chose itself: a give-up blacklists it, and a reach is kept
+  // because a frontier that stays at a reached target cannot be seen from there.
+  void NoteOwnTargetOutcome(const NavStatus& status) {
+    if (status.target_id >= kFirstOwnTargetId && !status.has_target &&
+        status.target_id != last_outcome_id_) {
+      last_outcome_id_ = status.target_id;
+      if (GaveUp(status.outcome)) explorer_.Blacklist(status.target);
+      if (status.outcome == TargetOutcome::kReached) last_reached_ = status.target;
+    }
+  }
+
+  void PublishCommand(const mrslam::clock_tick_t& tick, const VelocityCommand& command) {
     mrslam::velocity_cmd_t cmd;
     cmd.utime = tick.utime;
     cmd.robot = robot_;
-    cmd.linear = out.command.linear;
-    cmd.angular = out.command.angular;
+    cmd.linear = command.linear;
+    cmd.angular = command.angular;
     node_->Publish(lcmio::CmdChannel(robot_), &cmd);
+  }
 
+  void PublishStatus(const mrslam::clock_tick_t& tick, const NavStatus& nav_status) {
     mrslam::robot_status_t status;
     status.utime = tick.utime;
     status.robot = robot_;
-    status.state = static_cast<int8_t>(out.status.state);
-    status.drest = out.status.drest;
-    status.mapkno = out.status.mapkno;
-    status.dtrav = out.status.dtrav;
-    status.has_target = out.status.has_target;
-    status.target_id = out.status.target_id;
-    status.target_x = out.status.target.x();
-    status.target_y = out.status.target.y();
-    status.detail = out.status.detail;
-    status.outcome = Wire(out.status.outcome);
+    status.state = static_cast<int8_t>(nav_status.state);
+    status.drest = nav_status.drest;
+    status.mapkno = nav_status.mapkno;
+    status.dtrav = nav_status.dtrav;
+    status.has_target = nav_status.has_target;
+    status.target_id = nav_status.target_id;
+    status.target_x = nav_status.target.x();
+    status.target_y = nav_status.target.y();
+    status.detail = nav_status.detail;
+    status.outcome = Wire(nav_status.outcome);
     node_->Publish(lcmio::StatusChannel(robot_), &status);
     // Each change of state or detail, for reading a run afterwards (logs/nav_<ROBOT>.log).
     if (status.state != last_logged_state_ || status.detail != last_logged_detail_) {
       last_logged_state_ = status.state;
       last_logged_detail_ = status.detail;
-      std::cerr << "nav: t=" << t << " " << robot_ << " " << NavStateName(out.status.state) << ": "
-                << status.detail << " (target " << status.target_id << ")\n";
+      std::cerr << "nav: t=" << tick.utime * 1e-6 << " " << robot_ << " "
+                << NavStateName(nav_status.state) << ": " << status.detail << " (target "
+                << status.target_id << ")\n";
     }
+  }
 
-    // The plan, when it changed or once a second.
+  // The plan, when it changed or once a second.
+  void PublishPathIfChanged(const mrslam::clock_tick_t& tick) {
+    const double t = tick.utime * 1e-6;
     const auto& path = navigator_.path();
     const bool changed = path.size() != last_path_size_ ||
                          (!path.empty() && (path.back() - last_path_end_).norm() > 1e-9);
