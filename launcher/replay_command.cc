@@ -244,6 +244,7 @@ class OutputRecorder {
     }
   }
 
+  bool good() const { return log_.good(); }
   uint64_t recorded() const { return recorded_; }
   nlohmann::json TransformsJson() const {
     return have_transforms_ ? TransformsToJson(last_transforms_) : nlohmann::json(nullptr);
@@ -426,13 +427,24 @@ int RunReplayCommand(const ReplayArgs& args, const std::string& bin_dir) {
     return kExitBadInput;
   }
   const std::string out_dir = args.out_dir.empty() ? args.log_path + ".replay" : args.out_dir;
-  fs::create_directories(fs::path(out_dir) / "logs");
+  std::error_code error;
+  fs::create_directories(fs::path(out_dir) / "logs", error);
+  if (error) {
+    std::cerr << "mrslam replay: cannot create output folder " << out_dir << ": " << error.message()
+              << "\n";
+    return kExitBadInput;
+  }
   const std::set<std::string> skipped = SkippedChannels(args, source.robots);
   const std::string url = ReplayLcmUrl();
   lcmio::Node node(ReplayNodeOptions(url, source.run_id));
   sim::LockstepBarrier barrier({30.0});
   FeedBarrier(&node, &barrier);
-  OutputRecorder recorder((fs::path(out_dir) / "replay.lcmlog").string(), skipped);
+  const std::string recording = (fs::path(out_dir) / "replay.lcmlog").string();
+  OutputRecorder recorder(recording, skipped);
+  if (!recorder.good()) {
+    std::cerr << "mrslam replay: cannot write " << recording << "\n";
+    return 1;
+  }
   node.SubscribeRaw(".*", [&recorder](const std::string& channel, const void* data, int size) {
     recorder.Record(channel, data, size);
   });
