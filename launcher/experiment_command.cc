@@ -15,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 
 #include "common/errors.h"
@@ -34,7 +35,8 @@ struct Job {
   std::string out_dir;
 };
 
-// A copy of the scenario with only the team's robots, the floor plan made absolute.
+// A copy of the scenario with only the team's robots, the floor plan made absolute. Throws
+// std::runtime_error naming the file when it cannot be written.
 std::string WriteSubsetScenario(const std::string& source, const std::vector<std::string>& team,
                                 const std::string& dir) {
   YAML::Node root = YAML::LoadFile(source);
@@ -49,7 +51,9 @@ std::string WriteSubsetScenario(const std::string& source, const std::vector<std
     root["floor_plan"]["image"] = fs::absolute(fs::path(source).parent_path() / image).string();
   }
   const std::string path = dir + "/scenario.yaml";
-  std::ofstream(path) << root << "\n";
+  std::ofstream out(path);
+  out << root << "\n";
+  if (!out.flush()) throw std::runtime_error("cannot write " + path);
   return path;
 }
 
@@ -351,6 +355,7 @@ int LoadExperiment(const ExperimentArgs& args, sim::Scenario* scenario,
 }
 
 // Every policy x team x trial, each team with its own copy of the scenario in its folder.
+// Throws when a folder or a copy cannot be written.
 std::vector<Job> ListJobs(const ExperimentArgs& args, const sim::Scenario& scenario,
                           const std::vector<std::vector<std::string>>& teams,
                           const std::string& out) {
@@ -429,13 +434,16 @@ std::vector<nlohmann::json> ReadReports(const std::vector<Job>& jobs) {
     try {
       in >> report;
       reports.push_back(report);
-    } catch (const nlohmann::json::exception&) {
+    } catch (const nlohmann::json::exception& e) {
+      std::cerr << "mrslam experiment: " << job.out_dir << "/report.json: " << e.what()
+                << "; the run is left out of the table\n";
     }
   }
   return reports;
 }
 
-// Writes OUT/table.csv and returns the Markdown table (written to OUT/table.md).
+// Writes OUT/table.csv and returns the Markdown table (written to OUT/table.md). Throws
+// std::runtime_error naming the file that cannot be written.
 std::string WriteTables(const std::vector<ExperimentRow>& rows, const std::string& scenario_name,
                         const std::string& out) {
   std::ofstream csv(out + "/table.csv");
@@ -460,7 +468,10 @@ std::string WriteTables(const std::vector<ExperimentRow>& rows, const std::strin
        << Fixed(r.mean_distance_m, 1) << " |\n";
   }
   md << "\n![mean exploration time](plot.png)\n";
-  std::ofstream(out + "/table.md") << md.str();
+  if (!csv.flush()) throw std::runtime_error("cannot write " + out + "/table.csv");
+  std::ofstream md_file(out + "/table.md");
+  md_file << md.str();
+  if (!md_file.flush()) throw std::runtime_error("cannot write " + out + "/table.md");
   return md.str();
 }
 
@@ -471,13 +482,25 @@ int RunExperimentCommand(const ExperimentArgs& args, const std::string& bin_dir)
   std::vector<std::vector<std::string>> teams;
   if (const int code = LoadExperiment(args, &scenario, &teams); code != 0) return code;
   const std::string out = args.out_dir.empty() ? "runs/experiment_" + scenario.name : args.out_dir;
-  const std::vector<Job> jobs = ListJobs(args, scenario, teams, out);
+  std::vector<Job> jobs;
+  try {
+    jobs = ListJobs(args, scenario, teams, out);
+  } catch (const std::exception& e) {
+    std::cerr << "mrslam experiment: " << e.what() << "\n";
+    return 1;
+  }
   std::ostream& progress = args.json ? std::cerr : std::cout;
   progress << "mrslam experiment: " << jobs.size() << " runs, " << args.jobs << " at a time, in "
            << out << "\n";
   const int failures = RunJobs(jobs, args, bin_dir, progress);
   const std::vector<ExperimentRow> rows = SummariseExperiment(ReadReports(jobs));
-  const std::string md = WriteTables(rows, scenario.name, out);
+  std::string md;
+  try {
+    md = WriteTables(rows, scenario.name, out);
+  } catch (const std::exception& e) {
+    std::cerr << "mrslam experiment: " << e.what() << "\n";
+    return 1;
+  }
   if (!WriteBarPlot(rows, out + "/plot.png")) {
     std::cerr << "mrslam experiment: cannot write " << out << "/plot.png\n";
     return 1;
