@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "common/robot_palette.h"
 #include "launcher/plot_axes.h"
@@ -68,7 +69,14 @@ bool WriteCoveragePlot(const nlohmann::json& report, const std::string& png_path
   }
   draw([](const nlohmann::json& s) { return s.value("team", 0.0); }, cv::Scalar(0, 0, 0), 2);
   DrawLegend(&image, cv::Point(frame.area.x + frame.area.width + 12, frame.area.y), legend);
-  return cv::imwrite(png_path, image);
+  bool written = false;
+  try {
+    written = cv::imwrite(png_path, image);
+  } catch (const cv::Exception&) {
+    written = false;  // OpenCV throws for some unwritable paths, returns false for others
+  }
+  if (!written) throw std::runtime_error("cannot write " + png_path);
+  return true;
 }
 
 bool WriteCoverageCsv(const nlohmann::json& report, const std::string& csv_path) {
@@ -139,6 +147,8 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
         "coverage as fractions of the reachable free area).\n\n";
   md << "Maps: `maps/` holds each robot's final map and the merged map (map_server pairs) and "
         "`transforms.json`. The figures come from `report.json`.\n";
+  if (!md.flush())
+    throw std::runtime_error("cannot write " + (fs::path(dir) / "report.md").string());
 }
 
 }  // namespace mrslam::launcher

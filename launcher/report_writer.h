@@ -7,7 +7,8 @@
 namespace mrslam::launcher {
 
 // Plots coverage against simulation time (the team's and each robot's own) from a report's
-// coverage_series into a PNG. Returns false when there is nothing to plot.
+// coverage_series into a PNG. Returns false when there is nothing to plot; throws
+// std::runtime_error naming the file when it cannot be written.
 bool WriteCoveragePlot(const nlohmann::json& report, const std::string& png_path);
 
 // Writes the coverage series as CSV: t_s, team, then one column per robot (fractions of the
@@ -16,7 +17,7 @@ bool WriteCoverageCsv(const nlohmann::json& report, const std::string& csv_path)
 
 // Writes DIR/report.md: the report's figures in readable form, the final image (when
 // DIR/final.png exists) and the coverage plot (DIR/coverage.png), and DIR/coverage.csv.
-// Throws std::runtime_error when coverage.csv cannot be written.
+// Throws std::runtime_error naming the file when one of them cannot be written.
 void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir);
 
 }  // namespace mrslam::launcher

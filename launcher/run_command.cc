@@ -427,7 +427,7 @@ RunMonitor::Config MonitorConfig(const RunPlan& plan) {
 }
 
 // --log: every channel into an LCM log, with a sidecar naming the scenario and robots that
-// the replay needs. Returns false when the log cannot be opened.
+// the replay needs. Returns false when the log or its sidecar cannot be written.
 bool StartRecording(const RunArgs& args, const RunPlan& plan, RunMonitor* monitor) {
   if (args.log_path.empty()) return true;
   try {
@@ -440,7 +440,12 @@ bool StartRecording(const RunArgs& args, const RunPlan& plan, RunMonitor* monito
                             {"robots", plan.robots},
                             {"run_id", plan.run_id},
                             {"seed", plan.seed}};
-  std::ofstream(args.log_path + ".json") << sidecar.dump(2) << "\n";
+  std::ofstream sidecar_file(args.log_path + ".json");
+  sidecar_file << sidecar.dump(2) << "\n";
+  if (!sidecar_file.flush()) {
+    std::cerr << "mrslam run: cannot write " << args.log_path << ".json\n";
+    return false;
+  }
   std::cout << "mrslam run: recording every channel into " << args.log_path << "\n";
   return true;
 }
@@ -755,6 +760,27 @@ void PrintRunHeader(const RunPlan& plan, std::ostream& out) {
       << std::flush;
 }
 
+// Writes the maps, the trajectories, report.json, and report.md with coverage.csv and
+// coverage.png. Returns false, having named the file, when one of them cannot be written.
+bool WriteRunOutputs(const RunPlan& plan, const RunMonitor& monitor, const nlohmann::json& report,
+                     const std::string& report_path) {
+  try {
+    monitor.WriteMaps((fs::path(plan.out_dir) / "maps").string());
+    const std::string trajectories = (fs::path(plan.out_dir) / "trajectories").string();
+    if (!monitor.WriteTrajectories(trajectories)) {
+      throw std::runtime_error("cannot write " + trajectories);
+    }
+    std::ofstream out(report_path);
+    out << std::setw(2) << report << "\n";
+    if (!out.flush()) throw std::runtime_error("cannot write " + report_path);
+    WriteMarkdownReport(report, plan.out_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "mrslam run: " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
 // The run with its sim here: the monitor listens, the processes run, the report is written.
 int RunWithSim(const RunArgs& args, const RunPlan& plan, RunProcesses* processes) {
   // With --json, stdout carries only the summary object.
@@ -774,15 +800,8 @@ int RunWithSim(const RunArgs& args, const RunPlan& plan, RunProcesses* processes
   monitor.Stop();
   std::string end_reason;
   const nlohmann::json report = BuildReport(args, plan, outcome, &monitor, &end_reason);
-  monitor.WriteMaps((fs::path(plan.out_dir) / "maps").string());
-  const std::string trajectories = (fs::path(plan.out_dir) / "trajectories").string();
-  if (!monitor.WriteTrajectories(trajectories)) {
-    std::cerr << "mrslam run: cannot write " << trajectories << "\n";
-    return kExitOutputNotWritten;
-  }
   const std::string report_path = (fs::path(plan.out_dir) / "report.json").string();
-  std::ofstream(report_path) << std::setw(2) << report << "\n";
-  WriteMarkdownReport(report, plan.out_dir);
+  if (!WriteRunOutputs(plan, monitor, report, report_path)) return kExitOutputNotWritten;
   const int exit_code = ExitCodeOf(end_reason, outcome);
   if (args.json) {
     std::cout << RunSummaryJson(report, report_path, end_reason, exit_code).dump() << "\n";

@@ -427,7 +427,10 @@ void RunMonitor::WriteMaps(const std::string& dir) const {
   nlohmann::json out = {{"global_frame", "the map frame of the first merged robot, by name"},
                         {"global_group", has_merged_map_ ? merged_group_ : ""},
                         {"robots", transforms}};
-  std::ofstream(dir + "/transforms.json") << out.dump(2) << "\n";
+  std::ofstream transforms_file(dir + "/transforms.json");
+  transforms_file << out.dump(2) << "\n";
+  if (!transforms_file.flush())
+    throw std::runtime_error("cannot write " + dir + "/transforms.json");
 }
 
 std::string RunMonitor::ProgressLine(double wall_elapsed_s) const {

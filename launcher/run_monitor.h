@@ -87,7 +87,7 @@ class RunMonitor {
   // launcher's from its node). sim_seconds scales kB/s.
   nlohmann::json Summary(double sim_seconds);
   // Writes each robot's last map and the global map as map_server pairs, plus
-  // transforms.json, into dir.
+  // transforms.json, into dir. Throws (naming the file) when one cannot be written.
   void WriteMaps(const std::string& dir) const;
   // Writes dir/NAME.tum (the SLAM estimate) and dir/NAME.truth.tum (ground truth) of every
   // robot, TUM format, both in the robot's map frame (its true start pose), the frame of the

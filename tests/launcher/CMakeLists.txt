@@ -13,3 +13,10 @@ endif()
 mrslam_add_catch_test(launcher_fault_schedule_test tools SOURCES fault_schedule_test.cc
   process_group_test.cc
   LIBS mrslam_launcher)
+
+# A run that cannot write its output exits non-zero and names the file (root included).
+if(TARGET mrslam AND TARGET mrslam-sim)
+  mrslam_add_netns_test("tools.run exits non-zero naming an output it cannot write"
+    ${CMAKE_CURRENT_SOURCE_DIR}/output_errors_test.sh ${CMAKE_BINARY_DIR}/bin
+    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output_errors_test)
+endif()
