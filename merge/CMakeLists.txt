@@ -9,6 +9,7 @@ add_library(mrslam_merge
   grid_fusion.cc
   map_matcher.cc
   merger_checkpoint.cc
+  merger_state_file.cc
   multi_map_merger.cc
   online_merger.cc
   paper_matcher.cc

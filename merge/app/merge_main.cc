@@ -14,6 +14,7 @@
 #include "lcmio/grid_message.h"
 #include "lcmio/node.h"
 #include "merge/app/merge_config.h"
+#include "merge/merger_state_file.h"
 #include "merge/online_merger.h"
 #include "sim/scenario/scenario.h"
 
@@ -25,11 +26,14 @@ constexpr char kGlobalFrame[] = "global";
 class MergeProcess {
  public:
   MergeProcess(lcmio::Node* node, std::vector<std::string> robots,
-               const merge::OnlineMergerOptions& options, double transforms_period_s)
+               const merge::OnlineMergerOptions& options, double transforms_period_s,
+               const std::string& state_dir)
       : node_(node),
         merger_(std::move(robots), options),
         method_(options.method),
-        transforms_period_us_(static_cast<int64_t>(transforms_period_s * 1e6)) {
+        transforms_period_us_(static_cast<int64_t>(transforms_period_s * 1e6)),
+        state_(state_dir) {
+    state_.RestoreInto(&merger_, std::cerr);
     for (const std::string& robot : merger_.robots()) {
       const std::string channel = lcmio::MapChannel(robot);
       node_->Subscribe<occupancy_grid_t>(
@@ -57,7 +61,10 @@ class MergeProcess {
         node_->Publish(lcmio::kMergedMapChannel, &msg);
       }
       changed = true;
+      state_.MarkChanged();
     }
+    // A step may fall inside the interval of the last write: the next tick after it writes.
+    state_.MaybeWrite(merger_, utime);
     if (changed || last_transforms_utime_ < 0 ||
         utime - last_transforms_utime_ >= transforms_period_us_) {
       PublishTransforms(utime);
@@ -146,6 +153,7 @@ class MergeProcess {
   merge::OnlineMergeOutput last_;
   std::string last_global_;
   std::map<std::string, bool> logged_;
+  merge::MergerStateFile state_;
 };
 
 // The scenario's `merge:` section, then the flags over it. Returns false on bad input (said).
@@ -199,6 +207,10 @@ int main(int argc, char** argv) {
                  "publish MAP_TRANSFORMS at least this often (sim s)");
   app.add_option("--name", node_options.name, "lockstep participant name");
   // The launcher passes the scenario to every process: its `merge:` section sets the defaults.
+  std::string state_dir;
+  app.add_option("--state", state_dir,
+                 "folder of the merger's checkpoint (merge.ckpt): restored on start, kept "
+                 "up to date, so that a restarted merger keeps every map it had");
   std::string scenario_path;
   app.add_option("scenario", scenario_path, "scenario YAML (its merge: section; flags override)");
   lcmio::AddNodeOptions(app, &node_options);
@@ -219,7 +231,7 @@ int main(int argc, char** argv) {
   }
   try {
     lcmio::Node node(node_options);
-    MergeProcess process(&node, robots, options.merger, options.transforms_period_s);
+    MergeProcess process(&node, robots, options.merger, options.transforms_period_s, state_dir);
     return node.Run();
   } catch (const std::exception& e) {
     std::cerr << "mrslam-merge: " << e.what() << "\n";

@@ -1,0 +1,50 @@
+#include "merge/merger_state_file.h"
+
+#include <filesystem>
+#include <ostream>
+#include <stdexcept>
+#include <system_error>
+
+#include "common/errors.h"
+
+namespace mrslam {
+namespace merge {
+
+MergerStateFile::MergerStateFile(const std::string& directory, int64_t min_interval_us)
+    : min_interval_us_(min_interval_us) {
+  if (directory.empty()) return;
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) {
+    throw std::runtime_error("cannot create the state folder " + directory + ": " +
+                             error.message());
+  }
+  path_ = (std::filesystem::path(directory) / "merge.ckpt").string();
+}
+
+int MergerStateFile::RestoreInto(OnlineMerger* merger, std::ostream& log) const {
+  if (!enabled()) return 0;
+  try {
+    const std::optional<MergerCheckpoint> checkpoint = ReadMergerCheckpoint(path_);
+    if (!checkpoint) return 0;
+    const int maps = merger->Restore(*checkpoint);
+    log << "merge: restored " << maps << " maps and " << checkpoint->pairs.size() << " pairs from "
+        << path_ << " (taken at t=" << checkpoint->utime * 1e-6 << " s)\n";
+    return maps;
+  } catch (const InputError& e) {
+    log << "merge: " << e.what() << "; starting empty\n";
+    return 0;
+  }
+}
+
+bool MergerStateFile::MaybeWrite(const OnlineMerger& merger, int64_t utime) {
+  if (!enabled() || !pending_) return false;
+  if (last_write_utime_ >= 0 && utime - last_write_utime_ < min_interval_us_) return false;
+  WriteFileAtomically(path_, EncodeMergerCheckpoint(merger.Checkpoint(utime)));
+  pending_ = false;
+  last_write_utime_ = utime;
+  return true;
+}
+
+}  // namespace merge
+}  // namespace mrslam
