@@ -294,6 +294,8 @@ int PlanRun(const RunArgs& args, const std::string& bin_dir, RunPlan* plan) {
   plan->time_limit = args.time_limit.value_or(scenario.time_limit);
   plan->out_dir = args.out_dir.empty() ? "runs/" + scenario.name : args.out_dir;
   std::error_code ec;
+  // A checkpoint left by an earlier run into this folder is not this run's state.
+  fs::remove_all(fs::path(plan->out_dir) / "state", ec);
   fs::create_directories(fs::path(plan->out_dir) / "logs", ec);
   if (ec) {
     std::cerr << "mrslam run: cannot create output folder " << plan->out_dir << ": " << ec.message()
@@ -369,7 +371,10 @@ void AddTeamProcesses(const RunArgs& args, const std::string& bin_dir, const Run
   const std::string scenario = plan.scenario_abs.string();
   const std::string robot_list = JoinComma(plan.robots);
   if (HasBinary(bin_dir, "mrslam-merge") && !Without(args, "merge")) {
-    add->Add("merge", {bin_dir + "/mrslam-merge", "--robots", robot_list, scenario}, true,
+    // The state folder lets a restarted merger keep the maps of robots that died meanwhile.
+    const std::string state = (fs::absolute(plan.out_dir) / "state").string();
+    add->Add("merge",
+             {bin_dir + "/mrslam-merge", "--robots", robot_list, "--state", state, scenario}, true,
              StartsHere(args, "merge"));
   }
   if (plan.controller == "explore" && !Without(args, "decide")) {

@@ -173,6 +173,21 @@ TEST_CASE("merge killed and restarted mid-run: it merges again and the run finis
   CHECK(Robot(report, "Luna")["merged"] == true);
 }
 
+TEST_CASE("merge restarted after a robot died: the dead robot's map stays merged") {
+  const json report = Run("fault_dead_robot_merge_restart.yaml");
+  CheckFinished(report);
+  CheckRestarted(report, "merge", 14.0, 3.0);
+  INFO(report["robots"].dump());
+  // Luna sent her last map before t = 8 s; the restarted merger has it from its checkpoint.
+  for (const std::string robot : {"Jade", "Luna", "Mars"}) {
+    INFO(robot);
+    CHECK(Robot(report, robot)["merged"] == true);
+    REQUIRE(Robot(report, robot)["placement_error_m"].is_number());
+    CHECK(Robot(report, robot)["placement_error_m"].get<double>() < 0.3);
+  }
+  CHECK(report["merge"]["wrong_merges"] == 0);
+}
+
 TEST_CASE("decide killed and restarted mid-run: it decides again and the run finishes") {
   const json report = Run("fault_decide_restart.yaml");
   // Only the restarted decide can have declared the end.
