@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "common/errors.h"
+#include "common/wall_clock.h"
 #include "lcmio/channels.h"
 #include "lcmio/corrupt_message.h"
 #include "lcmio/message_types.h"
@@ -17,10 +18,6 @@
 
 namespace mrslam::launcher {
 namespace {
-
-double WallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 // Waits for a clock tick of the run: by then every participant has said hello, so every
 // subscriber is listening. Raw, without lcmio::Node, so that the injector itself never

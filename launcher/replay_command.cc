@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "common/errors.h"
+#include "common/wall_clock.h"
 #include "launcher/process_group.h"
 #include "lcmio/channels.h"
 #include "lcmio/node.h"
@@ -27,10 +28,6 @@ namespace mrslam::launcher {
 namespace {
 
 namespace fs = std::filesystem;
-
-double WallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 nlohmann::json TransformsToJson(const mrslam::map_transform_set_t& set) {
   nlohmann::json list = nlohmann::json::array();

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "common/errors.h"
+#include "common/wall_clock.h"
 #include "datasets/log_team.h"
 #include "launcher/fault_schedule.h"
 #include "launcher/process_group.h"
@@ -38,10 +39,6 @@ constexpr int kExitFailedToStart = 3;
 constexpr int kExitOutputNotWritten = 4;
 
 namespace fs = std::filesystem;
-
-double WallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 // A UDP port nobody on this host has bound, so that the run's multicast group is its own.
 int PickFreePort(std::mt19937_64& rng) {

@@ -10,6 +10,7 @@
 #include <mrslam/participant_t.hpp>
 #include <stdexcept>
 
+#include "common/wall_clock.h"
 #include "lcmio/channels.h"
 #include "lcmio/message_counts.h"
 #include "lcmio/message_types.h"
@@ -20,11 +21,6 @@ namespace {
 volatile std::sig_atomic_t g_stop_signal = 0;
 
 void OnStopSignal(int) { g_stop_signal = 1; }
-
-double WallSeconds() {
-  using Clock = std::chrono::steady_clock;
-  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-}
 
 constexpr int kQueueCapacity = 100000;
 
@@ -66,7 +62,8 @@ void InstallStopSignalHandlers() {
 
 void AddNodeOptions(CLI::App& app, NodeOptions* options) {
   app.add_option("--lcm-url", options->lcm_url,
-                 "LCM URL (default: $MRSLAM_LCM_URL, else $LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0)");
+                 "LCM URL (default: $MRSLAM_LCM_URL, else $LCM_DEFAULT_URL, else "
+                 "udpm://239.255.76.67:7667?ttl=0)");
   app.add_option("--run-id", options->run_id, "Run id; messages of other runs are ignored");
   app.add_flag("!--no-lockstep", options->lockstep, "Don't take part in the lockstep clock");
   app.add_option("--drop-rate", options->drop_rate,

@@ -8,14 +8,11 @@
 #include <mrslam/clock_tick_t.hpp>
 #include <mrslam/participant_t.hpp>
 
+#include "common/wall_clock.h"
 #include "lcmio/channels.h"
 
 namespace mrslam::sim {
 namespace {
-
-double WallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 bool Contains(const std::vector<std::string>& list, const std::string& item) {
   return std::find(list.begin(), list.end(), item) != list.end();
