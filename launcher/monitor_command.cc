@@ -62,6 +62,26 @@ class MonitorView {
     ++c.messages;
     c.bytes += size;
     c.last_wall_s = WallSeconds();
+    Record(buffer, channel);
+  }
+
+  std::string Render(double window_s) {
+    std::ostringstream out;
+    const double now = WallSeconds();
+    out << std::fixed << std::setprecision(1);
+    RenderHeader(out);
+    RenderChannels(out, window_s, now);
+    RenderRobots(out);
+    RenderMerge(out);
+    RenderHealth(out);
+    out << "\n";
+    return out.str();
+  }
+
+ private:
+  // Keeps what the monitor shows from a message that passed the header and run id checks.
+  void Record(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
+    const int size = static_cast<int>(buffer->data_size);
     if (EndsWith(channel, "_STATUS")) {
       mrslam::robot_status_t status;
       if (status.decode(buffer->data, 0, size) >= 0) robots_[status.robot].status = status;
@@ -84,39 +104,45 @@ class MonitorView {
       exploration_.decode(buffer->data, 0, size);
       has_exploration_ = true;
     } else if (channel == lcmio::kFaultChannel) {
-      mrslam::fault_t fault;
-      if (fault.decode(buffer->data, 0, size) < 0) return;
-      if (fault.kind == "message_dropped") {
-        ++dropped_;
-        return;
-      }
-      if (fault.kind == lcmio::kMessageCountsFault) {
-        // Running totals, not an event: keep each process's latest.
-        try {
-          refused_[fault.source] = lcmio::CountsFromJson(fault.detail, channel);
-        } catch (const std::exception&) {
-          ++undecodable_;  // a report that is not counts JSON is shown as such, not lost
-        }
-        return;
-      }
-      std::ostringstream line;
-      line << std::fixed << std::setprecision(1) << "t=" << fault.utime * 1e-6 << " "
-           << fault.source << ": " << fault.kind << " " << fault.subject;
-      if (!fault.detail.empty()) line << " (" << fault.detail << ")";
-      faults_.push_back(line.str());
-      if (faults_.size() > kFaultLines) faults_.pop_front();
+      RecordFault(buffer, channel);
     }
   }
 
-  std::string Render(double window_s) {
-    std::ostringstream out;
-    const double now = WallSeconds();
-    out << std::fixed << std::setprecision(1);
+  void RecordFault(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
+    const int size = static_cast<int>(buffer->data_size);
+    mrslam::fault_t fault;
+    if (fault.decode(buffer->data, 0, size) < 0) return;
+    if (fault.kind == "message_dropped") {
+      ++dropped_;
+      return;
+    }
+    if (fault.kind == lcmio::kMessageCountsFault) {
+      // Running totals, not an event: keep each process's latest.
+      try {
+        refused_[fault.source] = lcmio::CountsFromJson(fault.detail, channel);
+      } catch (const std::exception&) {
+        ++undecodable_;  // a report that is not counts JSON is shown as such, not lost
+      }
+      return;
+    }
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(1) << "t=" << fault.utime * 1e-6 << " " << fault.source
+         << ": " << fault.kind << " " << fault.subject;
+    if (!fault.detail.empty()) line << " (" << fault.detail << ")";
+    faults_.push_back(line.str());
+    if (faults_.size() > kFaultLines) faults_.pop_front();
+  }
+
+  // The Render* helpers share one stream, so its format state carries from one to the next.
+  void RenderHeader(std::ostringstream& out) const {
     out << "mrslam monitor  run " << (run_id_ ? std::to_string(*run_id_) : "(none yet)")
         << "  sim t=" << sim_utime_ * 1e-6 << " s";
     if (foreign_ > 0) out << "  (" << foreign_ << " messages of other runs ignored)";
     if (undecodable_ > 0) out << "  (" << undecodable_ << " undecodable messages dropped)";
     out << "\n\n";
+  }
+
+  void RenderChannels(std::ostringstream& out, double window_s, double now) {
     out << std::left << std::setw(24) << "channel" << std::right << std::setw(10) << "msg/s"
         << std::setw(10) << "kB/s" << std::setw(10) << "age s" << std::setw(12) << "total"
         << "\n";
@@ -130,6 +156,9 @@ class MonitorView {
       c.bytes_at_last_render = c.bytes;
     }
     out << "\n";
+  }
+
+  void RenderRobots(std::ostringstream& out) const {
     for (const auto& [name, r] : robots_) {
       out << "robot " << name << ": state "
           << (r.status ? lcmio::RobotStateName(r.status->state) : "(no status)");
@@ -149,6 +178,9 @@ class MonitorView {
       }
       out << std::setprecision(1) << "\n";
     }
+  }
+
+  void RenderMerge(std::ostringstream& out) const {
     out << "\nmerge: ";
     if (!has_transforms_ && !has_attempt_) out << "no merge process heard";
     if (has_transforms_) {
@@ -169,6 +201,10 @@ class MonitorView {
           << last_attempt_.time_ms << " ms";
       if (!last_attempt_.reason.empty()) out << " (" << last_attempt_.reason << ")";
     }
+  }
+
+  // Exploration progress, messages the run's processes refused, and the latest faults.
+  void RenderHealth(std::ostringstream& out) const {
     if (has_exploration_) {
       out << "\nexploration: " << (exploration_.finished ? "finished" : "running") << ", "
           << exploration_.num_frontiers << " frontiers";
@@ -186,11 +222,8 @@ class MonitorView {
       out << "\nfaults: " << dropped_ << " messages dropped by their senders";
       for (const auto& line : faults_) out << "\n  " << line;
     }
-    out << "\n";
-    return out.str();
   }
 
- private:
   struct Channel {
     uint64_t messages = 0, bytes = 0;
     uint64_t messages_at_last_render = 0, bytes_at_last_render = 0;
