@@ -18,6 +18,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/wall_clock.h"
 #include "lcmio/channels.h"
 #include "lcmio/message_counts.h"
 #include "lcmio/message_types.h"
@@ -25,10 +26,6 @@
 
 namespace mrslam::launcher {
 namespace {
-
-double WallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
