@@ -12,6 +12,10 @@ add_test(NAME "tools.repository holds no shared data or machine paths"
 set_tests_properties("tools.repository holds no shared data or machine paths" PROPERTIES
   SKIP_REGULAR_EXPRESSION "${MRSLAM_SKIP_REGEX}")
 
+# The size rule of the code (issue #23): no function over 80 lines, none over 60 unexplained.
+add_test(NAME "tools.no function over 80 lines, none over 60 without a reason"
+  COMMAND ${CMAKE_SOURCE_DIR}/tools/function-lengths --check)
+
 # `mrslam --version` and `mrslam <command> --version` name the version and the commit.
 if(TARGET mrslam)
   foreach(command_line "--version" "run --version" "slam --version")
