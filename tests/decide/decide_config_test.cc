@@ -3,21 +3,17 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "tests/section_reader_test_util.h"
+
 namespace mrslam::decide {
 namespace {
 
 DecideProcessOptions Read(const std::string& yaml) {
-  Section section("s.yaml", "decide", YAML::Load(yaml));
-  return ReadDecideOptions(section);
+  return testing::ReadSectionText("decide", yaml, ReadDecideOptions);
 }
 
 std::string ErrorOf(const std::string& yaml) {
-  try {
-    Read(yaml);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::SectionErrorText("decide", yaml, ReadDecideOptions);
 }
 
 TEST_CASE("decide options: an empty section gives the defaults") {

@@ -3,21 +3,17 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "tests/section_reader_test_util.h"
+
 namespace mrslam::merge {
 namespace {
 
 MergeProcessOptions Read(const std::string& yaml) {
-  Section section("s.yaml", "merge", YAML::Load(yaml));
-  return ReadMergeOptions(section);
+  return testing::ReadSectionText("merge", yaml, ReadMergeOptions);
 }
 
 std::string ErrorOf(const std::string& yaml) {
-  try {
-    Read(yaml);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::SectionErrorText("merge", yaml, ReadMergeOptions);
 }
 
 TEST_CASE("merge options: an empty section gives the process defaults") {

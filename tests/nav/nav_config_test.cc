@@ -3,21 +3,17 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "tests/section_reader_test_util.h"
+
 namespace mrslam::nav {
 namespace {
 
 NavProcessOptions Read(const std::string& yaml) {
-  Section section("s.yaml", "nav", YAML::Load(yaml));
-  return ReadNavOptions(section);
+  return testing::ReadSectionText("nav", yaml, ReadNavOptions);
 }
 
 std::string ErrorOf(const std::string& yaml) {
-  try {
-    Read(yaml);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::SectionErrorText("nav", yaml, ReadNavOptions);
 }
 
 TEST_CASE("nav options: an empty section gives the defaults") {

@@ -3,21 +3,17 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "tests/section_reader_test_util.h"
+
 namespace mrslam::render {
 namespace {
 
 RenderProcessOptions Read(const std::string& yaml) {
-  Section section("s.yaml", "render", YAML::Load(yaml));
-  return ReadRenderOptions(section);
+  return testing::ReadSectionText("render", yaml, ReadRenderOptions);
 }
 
 std::string ErrorOf(const std::string& yaml) {
-  try {
-    Read(yaml);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::SectionErrorText("render", yaml, ReadRenderOptions);
 }
 
 TEST_CASE("render options: an empty section gives the defaults") {

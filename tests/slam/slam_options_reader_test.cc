@@ -3,22 +3,18 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "tests/section_reader_test_util.h"
+
 namespace mrslam {
 namespace slam {
 namespace {
 
 SlamOptions Read(const std::string& yaml) {
-  Section section("s.yaml", "slam", YAML::Load(yaml));
-  return ReadSlamOptions(section);
+  return testing::ReadSectionText("slam", yaml, ReadSlamOptions);
 }
 
 std::string ErrorOf(const std::string& yaml) {
-  try {
-    Read(yaml);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::SectionErrorText("slam", yaml, ReadSlamOptions);
 }
 
 TEST_CASE("slam options: an empty section gives the defaults") {
