@@ -187,14 +187,18 @@ TEST_CASE("decider reacts to each outcome the navigator reports for its order", 
 
 TEST_CASE("decider reads the outcome off robot_status_t, never the detail", "[decide]") {
   using nav::TargetOutcome;
+  // The constants are copied (Wire) so that the pairs do not bind lcm-gen's static members,
+  // which have no definition to link against.
+  using Wire = int8_t;
   const auto [wire, outcome] = GENERATE(
-      std::pair{mrslam::robot_status_t::OUTCOME_NONE, TargetOutcome::kNone},
-      std::pair{mrslam::robot_status_t::OUTCOME_ACTIVE, TargetOutcome::kActive},
-      std::pair{mrslam::robot_status_t::OUTCOME_REACHED, TargetOutcome::kReached},
-      std::pair{mrslam::robot_status_t::OUTCOME_GAVE_UP_NO_PATH, TargetOutcome::kGaveUpNoPath},
-      std::pair{mrslam::robot_status_t::OUTCOME_GAVE_UP_NO_PROGRESS,
+      std::pair{Wire{mrslam::robot_status_t::OUTCOME_NONE}, TargetOutcome::kNone},
+      std::pair{Wire{mrslam::robot_status_t::OUTCOME_ACTIVE}, TargetOutcome::kActive},
+      std::pair{Wire{mrslam::robot_status_t::OUTCOME_REACHED}, TargetOutcome::kReached},
+      std::pair{Wire{mrslam::robot_status_t::OUTCOME_GAVE_UP_NO_PATH},
+                TargetOutcome::kGaveUpNoPath},
+      std::pair{Wire{mrslam::robot_status_t::OUTCOME_GAVE_UP_NO_PROGRESS},
                 TargetOutcome::kGaveUpNoProgress},
-      std::pair{mrslam::robot_status_t::OUTCOME_CANCELLED, TargetOutcome::kCancelled});
+      std::pair{Wire{mrslam::robot_status_t::OUTCOME_CANCELLED}, TargetOutcome::kCancelled});
   mrslam::robot_status_t message{};
   message.state = mrslam::robot_status_t::STATE_STOPPED;
   message.target_id = 4;
