@@ -50,8 +50,9 @@ TEST_CASE("run monitor: a bad map or counts report is counted as a handler error
     map.width = 2;
     map.height = 2;
     map.resolution = 0.05f;
-    map.num_bytes = 3;  // disagrees with the data: GridFromMessage refuses it
-    map.data = {0, 0};
+    // 3 raw bytes for 4 cells: a valid LCM message that GridFromMessage refuses.
+    map.num_bytes = 3;
+    map.data = {0, 0, 0};
     out->publish(lcmio::MapChannel("Jade"), &map);
     out->publish(lcmio::kMergedMapChannel, &map);
     mrslam::fault_t counts{};
