@@ -100,8 +100,13 @@ TEST_CASE("process group: a program that cannot be executed says why in its log"
   group.Start({"broken", {script.string()}, {}});
   const std::string expected = "exec " + script.string() + " failed: No such file or directory\n";
   CHECK(AwaitLog(dir / "broken.log", expected) == expected);
-  group.StopAll();
+  // The log is written before the child exits: StopAll now could still find it running.
+  while (group.Running("broken")) {
+    group.Reap();
+    usleep(10000);
+  }
   CHECK(group.ExitCode("broken") == 127);
+  group.StopAll();
   fs::remove_all(dir);
 }
 
