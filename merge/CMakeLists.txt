@@ -18,9 +18,8 @@ add_library(mrslam_merge
   structural_walls.cc
   transform_hysteresis.cc)
 target_include_directories(mrslam_merge PUBLIC ${CMAKE_SOURCE_DIR})
-# zlib: the merger checkpoint's CRC-32; nlohmann-json: its CBOR body.
-target_link_libraries(mrslam_merge PUBLIC mrslam::common Eigen3::Eigen
-  PRIVATE ${OpenCV_LIBS} ZLIB::ZLIB nlohmann_json::nlohmann_json)
+target_link_libraries(mrslam_merge PUBLIC mrslam::common mrslam::checkpoint_file Eigen3::Eigen
+  PRIVATE ${OpenCV_LIBS})
 add_library(mrslam::merge ALIAS mrslam_merge)
 # The descriptor similarity is a popcount per 64 bits: use the instruction where there is one.
 include(CheckCXXCompilerFlag)

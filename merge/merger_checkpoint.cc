@@ -1,19 +1,8 @@
 #include "merge/merger_checkpoint.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-#include <zlib.h>
-
-#include <cerrno>
-#include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 
+#include "common/checkpoint_file.h"
 #include "common/errors.h"
 #include "common/grid_codec.h"
 
@@ -22,19 +11,12 @@ namespace merge {
 namespace {
 
 using nlohmann::json;
+using Field = CheckpointField;
 
-constexpr char kMagic[] = "MRSLAMMC";  // 8 bytes, no terminator written
-constexpr size_t kMagicSize = 8;
-constexpr size_t kCrcSize = 4;
+constexpr char kMagic[] = "MRSLAMMC";
+constexpr char kWhat[] = "merger checkpoint";
 // A map larger than this many cells is not a robot's map but a corrupt size.
 constexpr int64_t kMaxCells = int64_t{1} << 28;
-
-uint32_t Crc32(const std::string& bytes, size_t size) {
-  return static_cast<uint32_t>(
-      crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(size)));
-}
-
-json PoseJson(const Rigid2& pose) { return {pose.x(), pose.y(), pose.angle()}; }
 
 json HysteresisJson(const HysteresisState& h) {
   return {{"has_transform", h.has_transform},
@@ -57,62 +39,6 @@ json MapJson(const RobotMapCheckpoint& map) {
           {"origin", {g.origin.x(), g.origin.y()}},
           {"cells", json::binary(EncodeCells(map.grid.cells, GridEncoding::kZstd))}};
 }
-
-// Reads one JSON value of a checkpoint, naming the field in every error.
-class Field {
- public:
-  Field(const json& value, std::string path, const std::string& source)
-      : value_(value), path_(std::move(path)), source_(source) {}
-
-  [[noreturn]] void Fail(const std::string& what) const {
-    throw InputError(source_ + ": checkpoint field '" + path_ + "': " + what);
-  }
-  Field operator[](const std::string& key) const {
-    if (!value_.is_object()) Fail("expected an object");
-    const auto it = value_.find(key);
-    const std::string path = path_.empty() ? key : path_ + "." + key;
-    if (it == value_.end()) Field(value_, path, source_).Fail("missing");
-    return Field(*it, path, source_);
-  }
-  Field operator[](size_t index) const {
-    return Field(value_.at(index), path_ + "[" + std::to_string(index) + "]", source_);
-  }
-  size_t ArraySize() const {
-    if (!value_.is_array()) Fail("expected an array");
-    return value_.size();
-  }
-  int64_t Integer() const {
-    if (!value_.is_number_integer()) Fail("expected an integer");
-    return value_.get<int64_t>();
-  }
-  double Number() const {
-    if (!value_.is_number() || !std::isfinite(value_.get<double>())) Fail("expected a number");
-    return value_.get<double>();
-  }
-  bool Boolean() const {
-    if (!value_.is_boolean()) Fail("expected true or false");
-    return value_.get<bool>();
-  }
-  std::string String() const {
-    if (!value_.is_string()) Fail("expected a string");
-    return value_.get<std::string>();
-  }
-  const std::vector<uint8_t>& Binary() const {
-    if (!value_.is_binary()) Fail("expected binary data");
-    return value_.get_binary();
-  }
-  Rigid2 Pose() const {
-    if (ArraySize() != 3) Fail("expected [x, y, theta]");
-    return Rigid2((*this)[0].Number(), (*this)[1].Number(), (*this)[2].Number());
-  }
-  const json& value() const { return value_; }
-  const std::string& path() const { return path_; }
-
- private:
-  const json& value_;
-  std::string path_;
-  const std::string& source_;
-};
 
 HysteresisState ReadHysteresis(const Field& f) {
   HysteresisState h;
@@ -158,10 +84,7 @@ PairCheckpoint ReadPair(const Field& f) {
 }
 
 MergerCheckpoint ReadDocument(const Field& doc, const std::string& source) {
-  if (doc["version"].Integer() != MergerCheckpoint::kVersion) {
-    doc["version"].Fail("version " + std::to_string(doc["version"].Integer()) +
-                        ", this build reads version " + std::to_string(MergerCheckpoint::kVersion));
-  }
+  doc.CheckVersion(MergerCheckpoint::kVersion);
   MergerCheckpoint c;
   c.utime = doc["utime"].Integer();
   c.last_step_utime = doc["last_step_utime"].Integer();
@@ -200,64 +123,18 @@ std::string EncodeMergerCheckpoint(const MergerCheckpoint& c) {
   for (const auto& [robot, utime] : c.robot_accepted_utime) {
     doc["robot_accepted_utime"][robot] = utime;
   }
-  const std::vector<uint8_t> cbor = json::to_cbor(doc);
-  std::string bytes(kMagic, kMagicSize);
-  bytes.append(cbor.begin(), cbor.end());
-  const uint32_t crc = Crc32(bytes, bytes.size());
-  for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<char>((crc >> (8 * i)) & 0xff));
-  return bytes;
+  return EncodeCheckpoint(kMagic, doc);
 }
 
 MergerCheckpoint DecodeMergerCheckpoint(const std::string& bytes, const std::string& source) {
-  if (bytes.size() < kMagicSize + kCrcSize || bytes.compare(0, kMagicSize, kMagic) != 0) {
-    throw InputError(source + ": not a merger checkpoint (no MRSLAMMC header)");
-  }
-  const size_t body_end = bytes.size() - kCrcSize;
-  uint32_t stored = 0;
-  for (int i = 0; i < 4; ++i) {
-    stored |= static_cast<uint32_t>(static_cast<uint8_t>(bytes[body_end + i])) << (8 * i);
-  }
-  if (stored != Crc32(bytes, body_end)) {
-    throw InputError(source + ": merger checkpoint is corrupt (checksum mismatch)");
-  }
-  json doc;
-  try {
-    doc = json::from_cbor(bytes.begin() + kMagicSize, bytes.begin() + body_end);
-  } catch (const json::exception& e) {
-    throw InputError(source + ": merger checkpoint is not valid CBOR: " + e.what());
-  }
+  const json doc = DecodeCheckpoint(bytes, kMagic, kWhat, source);
   return ReadDocument(Field(doc, "", source), source);
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& bytes) {
-  const std::string temporary = path + ".tmp";
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot write " + temporary + ": " + std::strerror(errno));
-  size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int error = errno;
-      ::close(fd);
-      throw std::runtime_error("cannot write " + temporary + ": " + std::strerror(error));
-    }
-    written += static_cast<size_t>(n);
-  }
-  // Without the flush, a crash after the rename could leave an empty file under the new name.
-  const bool synced = ::fsync(fd) == 0;
-  const bool closed = ::close(fd) == 0;
-  if (!synced || !closed || std::rename(temporary.c_str(), path.c_str()) != 0) {
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-  }
-}
-
 std::optional<MergerCheckpoint> ReadMergerCheckpoint(const std::string& path) {
-  if (!std::filesystem::exists(path)) return std::nullopt;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the merger checkpoint");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return DecodeMergerCheckpoint(bytes, path);
+  const std::optional<std::string> bytes = ReadFileIfExists(path);
+  if (!bytes) return std::nullopt;
+  return DecodeMergerCheckpoint(*bytes, path);
 }
 
 }  // namespace merge

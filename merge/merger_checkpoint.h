@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/checkpoint_file.h"
 #include "common/occupancy_grid.h"
 #include "common/rigid2.h"
 #include "merge/transform_hysteresis.h"
@@ -49,10 +50,8 @@ std::string EncodeMergerCheckpoint(const MergerCheckpoint& checkpoint);
 // this version: wrong magic or checksum, truncated, a missing or ill-typed field.
 MergerCheckpoint DecodeMergerCheckpoint(const std::string& bytes, const std::string& source);
 
-// Writes to `path`.tmp, flushes it to disk, then renames it over `path`, so that a reader
-// finds the old checkpoint or the new one, never half of one. Throws std::runtime_error
-// naming the path when it cannot.
-void WriteFileAtomically(const std::string& path, const std::string& bytes);
+// Write-then-rename (common/checkpoint_file.h), as the merger's state file writes it.
+using ::mrslam::WriteFileAtomically;
 
 // The checkpoint at `path`; nullopt when there is none. Throws InputError for a corrupt one.
 std::optional<MergerCheckpoint> ReadMergerCheckpoint(const std::string& path);
