@@ -13,32 +13,11 @@ namespace mrslam {
 namespace slam {
 namespace {
 
+using testing::PlanMotion;
 using testing::SegmentWorld;
 
 constexpr double kOdometryPeriod = 0.02;  // 50 Hz
 constexpr int kOdometryPerScan = 5;       // scans at 10 Hz
-
-// True poses at 50 Hz: turn in place towards each waypoint, then drive straight to it.
-std::vector<Rigid2> PlanMotion(const Rigid2& start, const std::vector<Eigen::Vector2d>& waypoints,
-                               double speed, double turn_rate) {
-  std::vector<Rigid2> poses{start};
-  for (const Eigen::Vector2d& goal : waypoints) {
-    const Rigid2 at = poses.back();
-    const Eigen::Vector2d to = goal - at.translation();
-    const double turn = NormalizeAngle(std::atan2(to.y(), to.x()) - at.angle());
-    const int turn_steps =
-        static_cast<int>(std::ceil(std::abs(turn) / (turn_rate * kOdometryPeriod)));
-    for (int i = 1; i <= turn_steps; ++i) {
-      poses.emplace_back(at.translation(), at.angle() + turn * i / turn_steps);
-    }
-    const double heading = at.angle() + turn;
-    const int drive_steps = static_cast<int>(std::ceil(to.norm() / (speed * kOdometryPeriod)));
-    for (int i = 1; i <= drive_steps; ++i) {
-      poses.emplace_back(at.translation() + to * (static_cast<double>(i) / drive_steps), heading);
-    }
-  }
-  return poses;
-}
 
 struct RunResult {
   double max_error = 0.0;           // m, map-frame pose against truth, aligned at the start

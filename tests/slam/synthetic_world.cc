@@ -92,6 +92,26 @@ SegmentWorld MakeTwoRooms() {
   return world;
 }
 
+std::vector<Rigid2> PlanMotion(const Rigid2& start, const std::vector<Eigen::Vector2d>& waypoints,
+                               double speed, double turn_rate, double period) {
+  std::vector<Rigid2> poses{start};
+  for (const Eigen::Vector2d& goal : waypoints) {
+    const Rigid2 at = poses.back();
+    const Eigen::Vector2d to = goal - at.translation();
+    const double turn = NormalizeAngle(std::atan2(to.y(), to.x()) - at.angle());
+    const int turn_steps = static_cast<int>(std::ceil(std::abs(turn) / (turn_rate * period)));
+    for (int i = 1; i <= turn_steps; ++i) {
+      poses.emplace_back(at.translation(), at.angle() + turn * i / turn_steps);
+    }
+    const double heading = at.angle() + turn;
+    const int drive_steps = static_cast<int>(std::ceil(to.norm() / (speed * period)));
+    for (int i = 1; i <= drive_steps; ++i) {
+      poses.emplace_back(at.translation() + to * (static_cast<double>(i) / drive_steps), heading);
+    }
+  }
+  return poses;
+}
+
 std::vector<Eigen::Vector2d> Returns(const LaserScan& scan) {
   std::vector<Eigen::Vector2d> points;
   for (size_t i = 0; i < scan.ranges.size(); ++i) {

@@ -39,6 +39,11 @@ SegmentWorld MakeRoomWithFurniture();
 // A 10 m x 5 m room with two pillars and a doorway into a second room.
 SegmentWorld MakeTwoRooms();
 
+// True poses every `period` seconds: turn in place towards each waypoint at turn_rate
+// (rad/s), then drive straight to it at speed (m/s).
+std::vector<Rigid2> PlanMotion(const Rigid2& start, const std::vector<Eigen::Vector2d>& waypoints,
+                               double speed, double turn_rate, double period = 0.02);
+
 // Robot-frame endpoints of a scan's returns.
 std::vector<Eigen::Vector2d> Returns(const LaserScan& scan);
 // A map of scans taken at known poses (world frame), with range noise when stddev > 0.
