@@ -23,19 +23,19 @@ using nlohmann::json;
 constexpr size_t kMagicSize = 8;
 constexpr size_t kCrcSize = 4;
 
-uint32_t Crc32(const std::string& bytes, size_t size) {
-  return static_cast<uint32_t>(
-      crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(size)));
-}
-
 }  // namespace
+
+uint32_t Crc32(const void* data, size_t size, uint32_t previous) {
+  return static_cast<uint32_t>(
+      crc32_z(previous, reinterpret_cast<const Bytef*>(data), static_cast<z_size_t>(size)));
+}
 
 std::string EncodeCheckpoint(const std::string& magic, const json& document) {
   if (magic.size() != kMagicSize) throw std::invalid_argument("checkpoint magic: 8 characters");
   const std::vector<uint8_t> cbor = json::to_cbor(document);
   std::string bytes = magic;
   bytes.append(cbor.begin(), cbor.end());
-  const uint32_t crc = Crc32(bytes, bytes.size());
+  const uint32_t crc = Crc32(bytes.data(), bytes.size());
   for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<char>((crc >> (8 * i)) & 0xff));
   return bytes;
 }
@@ -50,7 +50,7 @@ json DecodeCheckpoint(const std::string& bytes, const std::string& magic, const 
   for (int i = 0; i < 4; ++i) {
     stored |= static_cast<uint32_t>(static_cast<uint8_t>(bytes[body_end + i])) << (8 * i);
   }
-  if (stored != Crc32(bytes, body_end)) {
+  if (stored != Crc32(bytes.data(), body_end)) {
     throw InputError(source + ": " + what + " is corrupt (checksum mismatch)");
   }
   try {

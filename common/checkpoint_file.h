@@ -14,6 +14,9 @@
 
 namespace mrslam {
 
+// The CRC-32 (zlib's) of `size` bytes, continuing `previous` (0 to start).
+uint32_t Crc32(const void* data, size_t size, uint32_t previous = 0);
+
 // The file's bytes: `magic` (exactly 8 characters), the document as CBOR, its CRC-32.
 std::string EncodeCheckpoint(const std::string& magic, const nlohmann::json& document);
 

@@ -19,6 +19,14 @@ target_include_directories(mrslam_slam_options PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mrslam_slam_options PUBLIC mrslam::slam mrslam::options_section)
 add_library(mrslam::slam_options ALIAS mrslam_slam_options)
 
+# mrslam_slam_checkpoint: the SLAM process's state files (slam_checkpoint.h), apart so that the
+# library above does not pull in the checkpoint container for its users.
+add_library(mrslam_slam_checkpoint slam_checkpoint.cc)
+target_include_directories(mrslam_slam_checkpoint PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(mrslam_slam_checkpoint PUBLIC mrslam::slam
+  PRIVATE mrslam::checkpoint_file)
+add_library(mrslam::slam_checkpoint ALIAS mrslam_slam_checkpoint)
+
 foreach(part app bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})

@@ -6,6 +6,7 @@
 #include "common/rigid2.h"
 #include "slam/pose_graph.h"
 #include "slam/scan_line_smoother.h"
+#include "slam/slam_state.h"
 
 namespace mrslam {
 namespace slam {
@@ -45,19 +46,18 @@ class LineLandmarkAssociator {
   int Observe(int node, const std::vector<LineSegment>& segments, PoseGraph* graph);
 
   const LineLandmarkOptions& options() const { return options_; }
+  // Per graph line, for a checkpoint; Restore takes them back with the graph's lines.
+  const std::vector<LineExtent>& extents() const { return extents_; }
+  void Restore(std::vector<LineExtent> extents) { extents_ = std::move(extents); }
 
  private:
-  struct Extent {
-    double low, high;  // along the line's direction (-sin phi, cos phi)
-  };
-
   // The graph line that a piece from `first` to `last` (map frame, normal angle phi)
   // continues: the closest one within the association limits, or -1.
   int FindContinuedLine(const Eigen::Vector2d& first, const Eigen::Vector2d& last, double phi,
                         const PoseGraph& graph) const;
 
   LineLandmarkOptions options_;
-  std::vector<Extent> extents_;  // per graph line
+  std::vector<LineExtent> extents_;  // per graph line
 };
 
 }  // namespace slam

@@ -475,5 +475,96 @@ ScanOutcome SlamProcessor::ProcessScan(const LaserScan& scan) {
   return ScanOutcome::kMatched;
 }
 
+SlamState SlamProcessor::State() const {
+  SlamState state;
+  state.graph_poses = graph_.poses();
+  state.constraints = graph_.constraints();
+  for (int i = 0; i < graph_.num_lines(); ++i) state.lines.push_back(graph_.line(i));
+  state.line_observations = graph_.line_observations();
+  state.line_extents = line_landmarks_.extents();
+  state.node_scans = node_scans_;
+  state.map_node_poses = map_node_poses_;
+  state.last_rebuild_node = last_rebuild_node_;
+  state.translation_scale_sums = {translation_scale_.matched_times_odometry,
+                                  translation_scale_.odometry_squared};
+  state.rotation_scale_sums = {rotation_scale_.matched_times_odometry,
+                               rotation_scale_.odometry_squared};
+  state.odometry.assign(odometry_.begin(), odometry_.end());
+  state.pose = pose_;
+  state.published = published_;
+  state.started = started_;
+  state.have_last_odometry = have_last_odometry_;
+  state.last_odometry = last_odometry_;
+  state.last_update_pose = last_update_pose_;
+  state.counters = counters_;
+  return state;
+}
+
+namespace {
+
+void CheckRestorable(const SlamOptions& options, const SlamState& state) {
+  const size_t nodes = state.graph_poses.size();
+  if (state.node_scans.size() != nodes || state.map_node_poses.size() != nodes) {
+    throw std::invalid_argument("the nodes' poses, scans and map poses differ in number");
+  }
+  if (state.line_extents.size() != state.lines.size()) {
+    throw std::invalid_argument("the lines and their extents differ in number");
+  }
+  if (!options.loop_closure.enabled && nodes > 0) {
+    throw std::invalid_argument("it has pose-graph nodes, but loop_closure is off");
+  }
+  if (state.started && nodes == 0) throw std::invalid_argument("a started map without nodes");
+  if (state.last_rebuild_node < 0 || state.last_rebuild_node > static_cast<int>(nodes)) {
+    throw std::invalid_argument("last_rebuild_node is not a node");
+  }
+  if (state.counters.nodes != static_cast<int64_t>(nodes)) {
+    throw std::invalid_argument("counters.nodes differs from the number of nodes");
+  }
+}
+
+}  // namespace
+
+void SlamProcessor::Restore(const SlamState& state) {
+  if (started_ || counters_.scans > 0) {
+    throw std::invalid_argument("SlamProcessor::Restore: the processor has seen scans");
+  }
+  CheckRestorable(options_, state);
+  // The graph checks each constraint and observation; build it apart so that a bad one
+  // leaves this processor untouched.
+  PoseGraph graph(options_.pose_graph);
+  for (const Rigid2& pose : state.graph_poses) graph.AddNode(pose);
+  for (const PoseConstraint& constraint : state.constraints) graph.AddConstraint(constraint);
+  for (const GraphLine& line : state.lines) graph.AddLine(line);
+  for (const LineObservation& observation : state.line_observations) {
+    graph.AddLineObservation(observation);
+  }
+  graph_ = std::move(graph);
+  line_landmarks_.Restore(state.line_extents);
+  node_scans_ = state.node_scans;
+  map_node_poses_ = state.map_node_poses;
+  last_rebuild_node_ = state.last_rebuild_node;
+  // The map is exactly its nodes' scans inserted, in order, where the map has them.
+  map_ = MultiResolutionMap(options_.map);
+  prepared_scans_.clear();
+  for (size_t i = 0; i < node_scans_.size(); ++i) {
+    InsertBeams(node_scans_[i].hits, node_scans_[i].no_returns, map_node_poses_[i], &map_);
+    if (options_.local_constraints.enabled) {
+      prepared_scans_.push_back(scan_to_scan_.Prepare(node_scans_[i].hits));
+    }
+  }
+  translation_scale_.matched_times_odometry = state.translation_scale_sums.x();
+  translation_scale_.odometry_squared = state.translation_scale_sums.y();
+  rotation_scale_.matched_times_odometry = state.rotation_scale_sums.x();
+  rotation_scale_.odometry_squared = state.rotation_scale_sums.y();
+  odometry_.assign(state.odometry.begin(), state.odometry.end());
+  pose_ = state.pose;
+  published_ = state.published;
+  started_ = state.started;
+  have_last_odometry_ = state.have_last_odometry;
+  last_odometry_ = state.last_odometry;
+  last_update_pose_ = state.last_update_pose;
+  counters_ = state.counters;
+}
+
 }  // namespace slam
 }  // namespace mrslam

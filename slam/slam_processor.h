@@ -17,6 +17,7 @@
 #include "slam/scan_matcher.h"
 #include "slam/scan_to_scan_matcher.h"
 #include "slam/sensor_data.h"
+#include "slam/slam_state.h"
 
 namespace mrslam {
 namespace slam {
@@ -141,31 +142,6 @@ struct SlamOptions {
   double rebuild_urgent_angle = 0.01;        // rad
 };
 
-struct PoseEstimate {
-  double time = 0.0;
-  Rigid2 pose;  // in the map frame, whose origin is the robot's pose at its first scan
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // over (x, y, theta)
-};
-
-struct SlamCounters {
-  int64_t scans = 0;              // every AddScan call
-  int64_t matched = 0;            // scans matched against the map
-  int64_t map_updates = 0;        // scans inserted into the map
-  int64_t degenerate = 0;         // skipped: empty, no valid returns, malformed
-  int64_t rejected_matches = 0;   // matches that jumped too far from odometry
-  int64_t without_odometry = 0;   // scans that had no odometry to predict from
-  int64_t foreground_beams = 0;   // returns dropped as small foreground clusters (robots)
-  int64_t smoothed_beams = 0;     // returns moved onto their wall's line
-  int64_t nodes = 0;              // pose-graph nodes (map insertions, with loop closure on)
-  int64_t loop_searches = 0;      // loop-closure searches (a candidate was near)
-  int64_t loop_closures = 0;      // accepted loop closures (constraints added)
-  int64_t map_rebuilds = 0;       // maps rebuilt after an optimisation moved nodes
-  int64_t local_matches = 0;      // scan-to-scan matches tried against nearby older nodes
-  int64_t local_constraints = 0;  // accepted ones (constraints added)
-  int64_t line_observations = 0;  // wall pieces observed by nodes
-  int64_t lines = 0;              // wall landmarks in the graph
-};
-
 enum class ScanOutcome {
   kFirstScan,   // started the map
   kMatched,     // matched, and maybe inserted
@@ -197,6 +173,15 @@ class SlamProcessor {
   // optimised pose in the map frame.
   const PoseGraph& pose_graph() const { return graph_; }
 
+  // What the processor needs to continue in the same map frame after a restart. Nodes are
+  // kept only with loop closure on, so only then is the state complete (has_state()).
+  bool has_state() const { return options_.loop_closure.enabled; }
+  SlamState State() const;
+  // Continues from `state` on a processor that has seen no scan: rebuilds the map from the
+  // nodes' scans. Throws std::invalid_argument when the state is inconsistent or does not fit
+  // these options, leaving the processor as it was.
+  void Restore(const SlamState& state);
+
  private:
   // Fills hits_robot_ and no_return_robot_; returns false for a degenerate scan.
   bool ExtractBeams(const LaserScan& scan);
@@ -226,11 +211,6 @@ class SlamProcessor {
   ScanOutcome ProcessScan(const LaserScan& scan);
   // Optimises the graph; when nodes moved, rebuilds the map and moves the current pose.
   void OptimizeAndRebuild();
-
-  // What a node needs to insert its scan again at another pose.
-  struct NodeScan {
-    std::vector<Eigen::Vector2d> hits, no_returns;  // robot frame
-  };
 
   // sum(matched * odometry) / sum(odometry^2), clamped.
   struct ScaleEstimate {

@@ -17,7 +17,9 @@ mrslam_add_catch_test(slam_tests slam
     map_codec_test.cc
     moving_obstacle_test.cc
     slam_options_reader_test.cc
-  LIBS mrslam_slam_test_world mrslam::slam mrslam::slam_options mrslam::common)
+    slam_checkpoint_test.cc
+  LIBS mrslam_slam_test_world mrslam::slam mrslam::slam_options mrslam::slam_checkpoint
+    mrslam::checkpoint_file mrslam::common)
 
 if(TARGET mrslam-slam AND TARGET mrslam-sim)
   mrslam_add_catch_test(slam_process_test slam
