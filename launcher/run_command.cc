@@ -347,13 +347,21 @@ class ProcessListBuilder {
   RunProcesses* out_;
 };
 
+// Where restarted processes find their checkpoints (cleared at the start of a run): a merger
+// keeps the maps of robots that died meanwhile, a SLAM continues in the map frame it had.
+std::string StateFolder(const RunPlan& plan) {
+  return (fs::absolute(plan.out_dir) / "state").string();
+}
+
 void AddRobotProcesses(const RunArgs& args, const std::string& bin_dir, const RunPlan& plan,
                        ProcessListBuilder* add) {
   const std::string scenario = plan.scenario_abs.string();
   const bool use_slam = HasBinary(bin_dir, "mrslam-slam") && !Without(args, "slam");
+  const std::string state = StateFolder(plan);
   for (const auto& robot : plan.robots) {
     if (use_slam) {
-      add->Add("slam_" + robot, {bin_dir + "/mrslam-slam", "--robot", robot, scenario}, true,
+      add->Add("slam_" + robot,
+               {bin_dir + "/mrslam-slam", "--robot", robot, "--state", state, scenario}, true,
                StartsHere(args, "slam", robot));
     }
     if (plan.controller == "explore" && !Without(args, "nav")) {
@@ -368,11 +376,10 @@ void AddTeamProcesses(const RunArgs& args, const std::string& bin_dir, const Run
   const std::string scenario = plan.scenario_abs.string();
   const std::string robot_list = JoinComma(plan.robots);
   if (HasBinary(bin_dir, "mrslam-merge") && !Without(args, "merge")) {
-    // The state folder lets a restarted merger keep the maps of robots that died meanwhile.
-    const std::string state = (fs::absolute(plan.out_dir) / "state").string();
-    add->Add("merge",
-             {bin_dir + "/mrslam-merge", "--robots", robot_list, "--state", state, scenario}, true,
-             StartsHere(args, "merge"));
+    add->Add(
+        "merge",
+        {bin_dir + "/mrslam-merge", "--robots", robot_list, "--state", StateFolder(plan), scenario},
+        true, StartsHere(args, "merge"));
   }
   if (plan.controller == "explore" && !Without(args, "decide")) {
     std::vector<std::string> decide_argv = {bin_dir + "/mrslam-decide", "--robots", robot_list,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <deque>
 #include <iostream>
+#include <sstream>
 #include <mrslam/laser_scan_t.hpp>
 #include <mrslam/occupancy_grid_t.hpp>
 #include <mrslam/odometry_t.hpp>
@@ -17,6 +18,7 @@
 #include "lcmio/node.h"
 #include "sim/scenario/scenario.h"
 #include "slam/app/slam_config.h"
+#include "slam/slam_checkpoint.h"
 #include "slam/slam_processor.h"
 
 namespace mrslam {
@@ -28,6 +30,7 @@ struct Args {
   std::string scenario_path;
   double resolution = 0.0;    // 0: scenario's slam.resolution, else the library default
   double map_period_s = 0.0;  // 0: scenario's slam.map_period, else 1 s
+  std::string state_dir;      // empty: no checkpoints
   lcmio::NodeOptions node;
 };
 
@@ -38,7 +41,9 @@ class SlamNode {
         frame_(args.robot + "_map"),
         map_period_us_(static_cast<int64_t>(std::llround(map_period_s * 1e6))),
         slam_(options),
+        state_(args.state_dir, args.robot),
         node_(args.node) {
+    RestoreState();
     node_.Subscribe<laser_scan_t>(lcmio::ScanChannel(robot_),
                                   [this](const laser_scan_t& msg) { OnScan(msg); });
     node_.Subscribe<odometry_t>(lcmio::OdomChannel(robot_),
@@ -81,9 +86,24 @@ class SlamNode {
   void OnTick(const clock_tick_t& tick) {
     // Everything stamped <= tick.utime has arrived: no odometry is still on its way.
     ProcessPending(tick.utime);
+    state_.MaybeWrite(slam_, tick.utime);
     if (have_map_ && (last_map_utime_ < 0 || tick.utime - last_map_utime_ >= map_period_us_)) {
       PublishMap(tick.utime);
     }
+  }
+
+  // A restarted SLAM continues in the map frame it had, from its last checkpoint and the
+  // odometry since, so that the merger and the report keep one frame per robot.
+  void RestoreState() {
+    if (!state_.enabled()) return;
+    if (!slam_.has_state()) {
+      std::cerr << "slam_" << robot_
+                << ": no checkpoints without loop_closure.enabled; a restart starts a new map\n";
+      return;
+    }
+    std::ostringstream log;
+    if (state_.RestoreInto(&slam_, log)) have_map_ = !slam_.map().empty();
+    if (!log.str().empty()) std::cerr << "slam_" << robot_ << ": " << log.str();
   }
 
   void ProcessPending(int64_t up_to_utime) {
@@ -122,6 +142,7 @@ class SlamNode {
   std::string robot_, frame_;
   int64_t map_period_us_;
   SlamProcessor slam_;
+  SlamStateFile state_;
   lcmio::Node node_;
   std::deque<std::pair<int64_t, LaserScan>> pending_;
   int64_t latest_odometry_utime_ = -1;
@@ -140,6 +161,9 @@ int Main(int argc, char** argv) {
   app.add_option("--resolution", args.resolution, "Finest map level, m per cell (default 0.05)");
   app.add_option("--map-period", args.map_period_s,
                  "Simulation seconds between <ROBOT>_MAP messages (default 1)");
+  app.add_option("--state", args.state_dir,
+                 "Folder for this robot's checkpoint (slam_<ROBOT>.ckpt and .nodes): restored "
+                 "on start, written at most once per simulated second");
   lcmio::AddNodeOptions(app, &args.node);
   CLI11_PARSE(app, argc, argv);
 
