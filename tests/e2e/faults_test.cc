@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -185,6 +186,26 @@ TEST_CASE("merge restarted after a robot died: the dead robot's map stays merged
     REQUIRE(Robot(report, robot)["placement_error_m"].is_number());
     CHECK(Robot(report, robot)["placement_error_m"].get<double>() < 0.3);
   }
+  CHECK(report["merge"]["wrong_merges"] == 0);
+}
+
+TEST_CASE("a robot's SLAM killed and restarted continues in its frame: its figures stay true") {
+  std::string out_dir;
+  const json report = Run("fault_slam_restart.yaml", &out_dir);
+  CheckFinished(report);
+  CheckRestarted(report, "slam_Luna", 12.0, 2.0);
+  std::ifstream log(fs::path(out_dir) / "logs" / "slam_Luna.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  CHECK(text.find("slam_Luna: restored ") != std::string::npos);
+  // Scored against ground truth from her start: a new map frame at the restart would be metres
+  // off (she had driven away from her start), and a wrong merge would show in placement.
+  const json& luna = Robot(report, "Luna");
+  INFO(luna.dump());
+  CHECK(luna["merged"] == true);
+  REQUIRE(luna["ate_rmse_m"].is_number());
+  CHECK(luna["ate_rmse_m"].get<double>() < 0.1);
+  REQUIRE(luna["placement_error_m"].is_number());
+  CHECK(luna["placement_error_m"].get<double>() < 0.1);
   CHECK(report["merge"]["wrong_merges"] == 0);
 }
 
