@@ -16,73 +16,57 @@ bool TransformHysteresis::Same(const Rigid2& a, const Rigid2& b) const {
 
 bool TransformHysteresis::Update(bool accepted, const Rigid2& estimate, double score) {
   if (!accepted) {
-    challenger_count_ = 0;
+    state_.challenger_count = 0;
     return false;
   }
-  if (has_transform_ && Same(estimate, held_)) {
+  if (state_.has_transform && Same(estimate, state_.held)) {
     // Confirms what is held: keep it as it is, so the merged map does not jitter.
-    held_score_ = std::max(held_score_, score);
-    challenger_count_ = 0;
+    state_.held_score = std::max(state_.held_score, score);
+    state_.challenger_count = 0;
     return false;
   }
   const int needed =
-      has_transform_ ? options_.confirmations_to_replace : options_.confirmations_to_accept;
-  if (has_transform_ && score < held_score_ + options_.improvement) {
-    challenger_count_ = 0;  // different but not better: ignored
+      state_.has_transform ? options_.confirmations_to_replace : options_.confirmations_to_accept;
+  if (state_.has_transform && score < state_.held_score + options_.improvement) {
+    state_.challenger_count = 0;  // different but not better: ignored
     return false;
   }
-  if (challenger_count_ > 0 && Same(estimate, challenger_)) {
-    ++challenger_count_;
-    if (score > challenger_score_) {
-      challenger_ = estimate;
-      challenger_score_ = score;
+  if (state_.challenger_count > 0 && Same(estimate, state_.challenger)) {
+    ++state_.challenger_count;
+    if (score > state_.challenger_score) {
+      state_.challenger = estimate;
+      state_.challenger_score = score;
     }
   } else {
-    challenger_ = estimate;
-    challenger_score_ = score;
-    challenger_count_ = 1;
+    state_.challenger = estimate;
+    state_.challenger_score = score;
+    state_.challenger_count = 1;
   }
-  if (challenger_count_ >= std::max(1, needed)) {
-    held_ = challenger_;
-    held_score_ = challenger_score_;
-    has_transform_ = true;
-    challenger_count_ = 0;
-    ++changes_;
+  if (state_.challenger_count >= std::max(1, needed)) {
+    state_.held = state_.challenger;
+    state_.held_score = state_.challenger_score;
+    state_.has_transform = true;
+    state_.challenger_count = 0;
+    ++state_.changes;
     return true;
   }
   return false;
 }
 
 void TransformHysteresis::Replace(const Rigid2& estimate, double score) {
-  held_ = estimate;
-  held_score_ = score;
-  has_transform_ = true;
-  challenger_count_ = 0;
-  ++changes_;
-  ++revocations_;
+  state_.held = estimate;
+  state_.held_score = score;
+  state_.has_transform = true;
+  state_.challenger_count = 0;
+  ++state_.changes;
+  ++state_.revocations;
 }
 
 void TransformHysteresis::Revoke() {
-  has_transform_ = false;
-  held_score_ = 0.0;
-  challenger_count_ = 0;
-  ++revocations_;
-}
-
-HysteresisState TransformHysteresis::state() const {
-  return {has_transform_, held_,       held_score_,       changes_,
-          revocations_,   challenger_, challenger_score_, challenger_count_};
-}
-
-void TransformHysteresis::Restore(const HysteresisState& state) {
-  has_transform_ = state.has_transform;
-  held_ = state.held;
-  held_score_ = state.held_score;
-  changes_ = state.changes;
-  revocations_ = state.revocations;
-  challenger_ = state.challenger;
-  challenger_score_ = state.challenger_score;
-  challenger_count_ = state.challenger_count;
+  state_.has_transform = false;
+  state_.held_score = 0.0;
+  state_.challenger_count = 0;
+  ++state_.revocations;
 }
 
 }  // namespace merge

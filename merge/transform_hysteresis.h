@@ -27,6 +27,7 @@ struct HysteresisState {
   double held_score = 0.0;
   int changes = 0;
   int revocations = 0;
+  // The challenger: the latest run of agreeing estimates that differ from the held one.
   Rigid2 challenger;
   double challenger_score = 0.0;
   int challenger_count = 0;
@@ -45,31 +46,25 @@ class TransformHysteresis {
   // Holds `estimate` at once (the held transform was found wrong and this one passed).
   void Replace(const Rigid2& estimate, double score);
   // Whether an estimate agrees with the held transform.
-  bool Confirms(const Rigid2& estimate) const { return has_transform_ && Same(estimate, held_); }
+  bool Confirms(const Rigid2& estimate) const {
+    return state_.has_transform && Same(estimate, state_.held);
+  }
 
-  bool has_transform() const { return has_transform_; }
-  const Rigid2& transform() const { return held_; }
-  double score() const { return held_score_; }
-  int changes() const { return changes_; }
-  int revocations() const { return revocations_; }
+  bool has_transform() const { return state_.has_transform; }
+  const Rigid2& transform() const { return state_.held; }
+  double score() const { return state_.held_score; }
+  int changes() const { return state_.changes; }
+  int revocations() const { return state_.revocations; }
 
-  HysteresisState state() const;
+  const HysteresisState& state() const { return state_; }
   // Continues from a state taken by state(), under this object's options.
-  void Restore(const HysteresisState& state);
+  void Restore(const HysteresisState& state) { state_ = state; }
 
  private:
   bool Same(const Rigid2& a, const Rigid2& b) const;
 
   TransformHysteresisOptions options_;
-  bool has_transform_ = false;
-  Rigid2 held_;
-  double held_score_ = 0.0;
-  int changes_ = 0;
-  int revocations_ = 0;
-  // The challenger: the latest run of agreeing estimates that differ from the held one.
-  Rigid2 challenger_;
-  double challenger_score_ = 0.0;
-  int challenger_count_ = 0;
+  HysteresisState state_;
 };
 
 }  // namespace merge
