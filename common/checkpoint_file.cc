@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <ostream>
 #include <stdexcept>
 
 #include "common/errors.h"
@@ -88,6 +89,14 @@ std::optional<std::string> ReadFileIfExists(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot be read");
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void CheckpointWriteFailures::Note(const std::string& what, std::ostream& log) {
+  ++count_;
+  if (count_ > 3 && count_ % 100 != 0) return;
+  log << process_ << ": checkpoint not written (" << count_
+      << (count_ == 1 ? " failure" : " failures")
+      << " so far; a restart would start from the last one written): " << what << "\n";
 }
 
 void CheckpointField::Fail(const std::string& what) const {

@@ -5,6 +5,7 @@
 // says what it holds, a CBOR document with a "version" field, and a CRC-32 of both, written
 // atomically. The readers of each document name the field in every error.
 #include <cstdint>
+#include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -33,6 +34,19 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes);
 // The bytes of the file at `path`; nullopt when there is none. Throws InputError when it
 // exists but cannot be read.
 std::optional<std::string> ReadFileIfExists(const std::string& path);
+
+// A process's checkpoint writes that failed. The process keeps running, since a checkpoint
+// matters only to a restart; it says so the first times and every 100th, with the count.
+class CheckpointWriteFailures {
+ public:
+  explicit CheckpointWriteFailures(std::string process) : process_(std::move(process)) {}
+  void Note(const std::string& what, std::ostream& log);
+  int64_t count() const { return count_; }
+
+ private:
+  std::string process_;
+  int64_t count_ = 0;
+};
 
 // One value of a decoded checkpoint, naming its field in every error (InputError).
 class CheckpointField {

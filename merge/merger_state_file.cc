@@ -40,9 +40,10 @@ int MergerStateFile::RestoreInto(OnlineMerger* merger, std::ostream& log) const 
 bool MergerStateFile::MaybeWrite(const OnlineMerger& merger, int64_t utime) {
   if (!enabled() || !pending_) return false;
   if (last_write_utime_ >= 0 && utime - last_write_utime_ < min_interval_us_) return false;
+  // A failed write is tried again after the interval, not on every tick.
+  last_write_utime_ = utime;
   WriteFileAtomically(path_, EncodeMergerCheckpoint(merger.Checkpoint(utime)));
   pending_ = false;
-  last_write_utime_ = utime;
   return true;
 }
 

@@ -356,11 +356,12 @@ void SlamStateFile::AppendNodes(const SlamState& state) {
 bool SlamStateFile::MaybeWrite(const SlamProcessor& slam, int64_t utime) {
   if (!enabled() || !slam.has_state() || slam.counters().scans == written_scans_) return false;
   if (last_write_utime_ >= 0 && utime - last_write_utime_ < min_interval_us_) return false;
+  // A failed write is tried again after the interval, not on every tick.
+  last_write_utime_ = utime;
   const SlamState state = slam.State();
   AppendNodes(state);
   WriteFileAtomically(header_path_,
                       EncodeSlamHeader(state, utime, log_nodes_, log_bytes_, log_crc_));
-  last_write_utime_ = utime;
   written_scans_ = state.counters.scans;
   return true;
 }

@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 
+#include "common/checkpoint_file.h"
 #include "common/errors.h"
 #include "lcmio/channels.h"
 #include "lcmio/grid_message.h"
@@ -64,7 +65,11 @@ class MergeProcess {
       state_.MarkChanged();
     }
     // A step may fall inside the interval of the last write: the next tick after it writes.
-    state_.MaybeWrite(merger_, utime);
+    try {
+      state_.MaybeWrite(merger_, utime);
+    } catch (const std::runtime_error& e) {
+      write_failures_.Note(e.what(), std::cerr);
+    }
     if (changed || last_transforms_utime_ < 0 ||
         utime - last_transforms_utime_ >= transforms_period_us_) {
       PublishTransforms(utime);
@@ -154,6 +159,7 @@ class MergeProcess {
   std::string last_global_;
   std::map<std::string, bool> logged_;
   merge::MergerStateFile state_;
+  CheckpointWriteFailures write_failures_{"merge"};
 };
 
 // The scenario's `merge:` section, then the flags over it. Returns false on bad input (said).

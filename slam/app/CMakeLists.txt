@@ -7,6 +7,6 @@ add_library(mrslam::slam_app_config ALIAS mrslam_slam_app_config)
 
 if(TARGET mrslam_lcmio AND TARGET mrslam_scenario)
   add_executable(mrslam-slam slam_main.cc)
-  target_link_libraries(mrslam-slam PRIVATE mrslam::slam_app_config mrslam::slam mrslam::slam_checkpoint mrslam::lcmio
+  target_link_libraries(mrslam-slam PRIVATE mrslam::slam_app_config mrslam::slam mrslam::slam_checkpoint mrslam::checkpoint_file mrslam::lcmio
                         mrslam::scenario CLI11::CLI11 yaml-cpp)
 endif()

@@ -5,13 +5,14 @@
 #include <cmath>
 #include <deque>
 #include <iostream>
-#include <sstream>
 #include <mrslam/laser_scan_t.hpp>
 #include <mrslam/occupancy_grid_t.hpp>
 #include <mrslam/odometry_t.hpp>
 #include <mrslam/pose2d_cov_t.hpp>
+#include <sstream>
 #include <string>
 
+#include "common/checkpoint_file.h"
 #include "common/errors.h"
 #include "lcmio/channels.h"
 #include "lcmio/grid_message.h"
@@ -86,7 +87,11 @@ class SlamNode {
   void OnTick(const clock_tick_t& tick) {
     // Everything stamped <= tick.utime has arrived: no odometry is still on its way.
     ProcessPending(tick.utime);
-    state_.MaybeWrite(slam_, tick.utime);
+    try {
+      state_.MaybeWrite(slam_, tick.utime);
+    } catch (const std::runtime_error& e) {
+      write_failures_.Note(e.what(), std::cerr);
+    }
     if (have_map_ && (last_map_utime_ < 0 || tick.utime - last_map_utime_ >= map_period_us_)) {
       PublishMap(tick.utime);
     }
@@ -143,6 +148,7 @@ class SlamNode {
   int64_t map_period_us_;
   SlamProcessor slam_;
   SlamStateFile state_;
+  CheckpointWriteFailures write_failures_{"slam_" + robot_};
   lcmio::Node node_;
   std::deque<std::pair<int64_t, LaserScan>> pending_;
   int64_t latest_odometry_utime_ = -1;

@@ -5,7 +5,9 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <functional>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "common/errors.h"
 
@@ -80,6 +82,21 @@ TEST_CASE("a checkpoint file is written whole and read back, a missing one is no
   CHECK_THROWS_WITH(WriteFileAtomically((dir / "missing" / "x.ckpt").string(), "x"),
                     Catch::Contains((dir / "missing" / "x.ckpt.tmp").string()));
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("failed checkpoint writes are counted, and said the first times and every 100th") {
+  CheckpointWriteFailures failures("slam_Luna");
+  std::ostringstream log;
+  for (int i = 0; i < 200; ++i) failures.Note("cannot write x.tmp: No space left on device", log);
+  CHECK(failures.count() == 200);
+  std::istringstream lines(log.str());
+  std::vector<std::string> said;
+  for (std::string line; std::getline(lines, line);) said.push_back(line);
+  REQUIRE(said.size() == 5);
+  CHECK(said[0] ==
+        "slam_Luna: checkpoint not written (1 failure so far; a restart would start from the "
+        "last one written): cannot write x.tmp: No space left on device");
+  CHECK(said[4].find("(200 failures so far;") != std::string::npos);
 }
 
 }  // namespace

@@ -199,6 +199,25 @@ TEST_CASE("the SLAM's state files restore the processor, and a cut log tail is i
   CheckSameProcessor(restored, again);
 }
 
+TEST_CASE("a SLAM checkpoint that cannot be written names the file, and is retried later",
+          "[slam][checkpoint]") {
+  const std::vector<Input> inputs = TwoLapInputs(3);
+  SlamProcessor slam(ClosingOptions());
+  Feed(inputs, 0, inputs.size() / 10, &slam);
+  StateDir dir;
+  SlamStateFile file(dir.path.string(), "Mars", 1000000);
+  // A directory where the node log should be: even root cannot open it for writing.
+  fs::create_directories(file.log_path());
+  CHECK_THROWS_WITH(file.MaybeWrite(slam, 0), Catch::Contains(file.log_path()));
+  CHECK_FALSE(file.MaybeWrite(slam, 500000));  // not on every tick
+  fs::remove(file.log_path());
+  CHECK(file.MaybeWrite(slam, 1000000));
+  SlamProcessor restored(ClosingOptions());
+  std::ostringstream log;
+  CHECK(SlamStateFile(dir.path.string(), "Mars").RestoreInto(&restored, log));
+  CheckSameProcessor(slam, restored);
+}
+
 TEST_CASE("a damaged SLAM checkpoint is refused naming the file, and the SLAM starts empty",
           "[slam][checkpoint]") {
   const std::vector<Input> inputs = TwoLapInputs(3);
