@@ -9,6 +9,7 @@ mrslam_add_catch_test(merge_tests merge
     feature_matcher_test.cc
     grid_fusion_test.cc
     merger_checkpoint_test.cc
+    merger_checkpoint_kill_test.cc
     merger_state_file_test.cc
     multi_map_merger_test.cc
     online_merger_test.cc
