@@ -25,6 +25,7 @@ void Decider::ReportStatus(const std::string& robot, const RobotReport& report, 
   auto it = records_.find(robot);
   if (it == records_.end()) return;
   RobotRecord& record = it->second;
+  if (!record.report && !record.has_order) LearnFromFirstStatus(robot, report, time_s, &record);
   // The order we sent is over: remember where, so that it is not handed out again.
   if (record.has_order && !report.has_target && report.target_id == record.order_id) {
     switch (report.outcome) {
@@ -45,6 +46,25 @@ void Decider::ReportStatus(const std::string& robot, const RobotReport& report, 
   }
   record.report = report;
   record.report_time_s = time_s;
+}
+
+// A decision-maker that starts while the robots are under way (a restart) takes over what
+// their navigators say, so that the plan survives it: a followed target becomes its order,
+// kept for adopt_grace_s; a reached or given-up one is remembered for the blacklist.
+void Decider::LearnFromFirstStatus(const std::string& robot, const RobotReport& report,
+                                   double time_s, RobotRecord* record) {
+  if (report.state == NavState::kFailure) return;
+  if (report.has_target && report.outcome == nav::TargetOutcome::kActive) {
+    record->has_order = true;
+    record->order_id = report.target_id;
+    record->order_point = report.target;
+    record->order_time_s = time_s;
+    record->adopted_until_s = time_s + options_.adopt_grace_s;
+  } else if (!report.has_target &&
+             (report.outcome == nav::TargetOutcome::kReached || nav::GaveUp(report.outcome))) {
+    dropped_.push_back(
+        {robot, report.target, time_s, report.outcome == nav::TargetOutcome::kReached});
+  }
 }
 
 void Decider::ReportPose(const std::string& robot, const Rigid2& pose_in_own_map, double) {
@@ -84,17 +104,33 @@ RobotView Decider::ViewOf(const MapGroup& group, const GroupMember& member, Robo
   } else {
     view.state = NavState::kPause;  // alive but not reporting yet
   }
-  // An order just sent counts as followed until the status catches up with it.
-  if (!failed && record->has_order &&
-      (!record->report || record->report->target_id != record->order_id) &&
-      time_s - record->order_time_s < options_.order_settle_s) {
-    view.state = NavState::kOperation;
-    view.has_target = true;
-    view.target = member.map_to_group * record->order_point;
-  } else if (!failed && record->has_order && view.has_target) {
-    view.target = member.map_to_group * record->order_point;
-  }
+  if (!failed) ApplyOrder(member, *record, time_s, &view);
   return view;
+}
+
+// The order held for a live robot, over what its status says (which may lag behind it).
+void Decider::ApplyOrder(const GroupMember& member, const RobotRecord& record, double time_s,
+                         RobotView* view) const {
+  if (!record.has_order) return;
+  const RobotReport* report = record.report ? &*record.report : nullptr;
+  const bool reported = report != nullptr && report->target_id == record.order_id;
+  const Eigen::Vector2d order = member.map_to_group * record.order_point;
+  // An order just sent counts as followed until the status catches up with it. So does one
+  // the navigator never took: without a target it has lost it (a dropped message, or a
+  // restarted navigator), and kept, the order is sent again as it stands.
+  const bool settling = !reported && time_s - record.order_time_s < options_.order_settle_s;
+  const bool lost = !reported && !settling && report != nullptr && !report->has_target;
+  if (settling || lost) {
+    if (settling || view->state == NavState::kStopped) view->state = NavState::kOperation;
+    view->has_target = true;
+    view->target = order;
+    return;
+  }
+  if (view->has_target) view->target = order;
+  // An adopted target the robot still follows is its own for now, as a paused robot's.
+  if (reported && report->has_target && time_s < record.adopted_until_s) {
+    view->state = NavState::kPause;
+  }
 }
 
 std::vector<Decider::GroupWork> Decider::BuildViews(double time_s,
@@ -258,6 +294,9 @@ std::vector<TargetCommand> Decider::ToCommands(double time_s, const std::vector<
         if (!record.has_order) continue;  // it follows a target of its own choosing
         command.target_id = record.order_id;
         command.point = record.order_point;
+        if (order.branch == Branch::kPausedSelf && time_s < record.adopted_until_s) {
+          command.branch = Branch::kAdopted;
+        }
         break;
       case OrderKind::kAssign:
         command.target_id = next_target_id_++;
@@ -266,11 +305,13 @@ std::vector<TargetCommand> Decider::ToCommands(double time_s, const std::vector<
         record.order_id = command.target_id;
         record.order_point = command.point;
         record.order_time_s = time_s;
+        record.adopted_until_s = -1.0;
         break;
       case OrderKind::kIdle:
         command.cancel = true;
         command.target_id = record.has_order ? record.order_id : -1;
         record.has_order = false;
+        record.adopted_until_s = -1.0;
         break;
     }
     commands.push_back(command);

@@ -42,6 +42,11 @@ struct DeciderOptions {
   // wins) two robots side by side in a dead end would otherwise wall each other in. Just
   // over the Kobuki's radius (0.177 m), so that walls the robot is not touching stay.
   double clear_robot_footprint_m = 0.23;
+  // A decision-maker that starts while the robots are under way (a restart) adopts the
+  // target each robot's first status says it is following, and keeps it this long: its
+  // picture of the maps and groups is still incomplete, and the team should not all be sent
+  // elsewhere at once.
+  double adopt_grace_s = 3.0;
 };
 
 // The navigator's report of a robot (robot_status_t), in its own map frame.
@@ -118,6 +123,7 @@ class Decider {
     int64_t order_id = -1;
     Eigen::Vector2d order_point = Eigen::Vector2d::Zero();
     double order_time_s = -1.0;
+    double adopted_until_s = -1.0;  // the order was adopted from the status; kept until then
   };
   struct DroppedTarget {
     std::string robot;
@@ -131,9 +137,13 @@ class Decider {
   };
   struct GroupWork;
   bool IsFailed(const RobotRecord& record, double time_s) const;
+  void LearnFromFirstStatus(const std::string& robot, const RobotReport& report, double time_s,
+                            RobotRecord* record);
   // The stages of a round, in order.
   RobotView ViewOf(const MapGroup& group, const GroupMember& member, RobotRecord* record,
                    double time_s) const;
+  void ApplyOrder(const GroupMember& member, const RobotRecord& record, double time_s,
+                  RobotView* view) const;
   std::vector<GroupWork> BuildViews(double time_s, const std::vector<MapGroup>& groups,
                                     DecisionInput* input, std::vector<std::string>* view_robot,
                                     RoundSummary* summary);

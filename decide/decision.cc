@@ -62,6 +62,8 @@ const char* BranchName(Branch branch) {
       return "keep_current";
     case Branch::kNoFrontier:
       return "no_frontier";
+    case Branch::kAdopted:
+      return "adopted";
   }
   return "?";
 }

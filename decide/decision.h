@@ -56,6 +56,9 @@ enum class Branch {
   kReplacedBetter,   // a clearly better frontier replaced the current one
   kKeepCurrent,      // the current target stays: nothing better
   kNoFrontier,       // nothing left for this robot
+  // Not a policy's: the Decider keeps a target it adopted from a robot's first status (a
+  // restarted decision-maker) for DeciderOptions::adopt_grace_s, the robot counting as paused.
+  kAdopted,
 };
 const char* BranchName(Branch branch);
 

@@ -28,12 +28,13 @@ TEST_CASE("decide options: an empty section gives the defaults") {
 TEST_CASE("decide options: keys reach their fields") {
   const DecideProcessOptions o = Read(
       "{policy: nearest, period: 2, min_frontier_size: 0.6, status_timeout: 4,"
-      " blacklist_ttl: 30, end_min_time: 5, end_confirm_rounds: 2}");
+      " blacklist_ttl: 30, adopt_grace: 2, end_min_time: 5, end_confirm_rounds: 2}");
   CHECK(o.decider.policy == Policy::kNearest);
   CHECK(o.period_s == 2.0);
   CHECK(o.decider.frontiers.min_size_m == 0.6);
   CHECK(o.decider.status_timeout_s == 4.0);
   CHECK(o.decider.blacklist_ttl_s == 30.0);
+  CHECK(o.decider.adopt_grace_s == 2.0);
   CHECK(o.decider.end.min_time_s == 5.0);
   CHECK(o.decider.end.confirm_rounds == 2);
 }

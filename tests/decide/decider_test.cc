@@ -291,6 +291,124 @@ TEST_CASE("decider treats a silent robot as failed and ends when nothing is left
   CHECK(round.reason == "no reachable frontier left");
 }
 
+// A 6 m x 2 m room at 5 cm with two 0.6 m doors in its top wall, near its west and east ends,
+// unknown beyond.
+OccupancyGrid RoomWithTwoDoors() {
+  std::vector<std::string> rows(10, std::string(120, '?'));
+  std::string top(120, '#');
+  top.replace(4, 12, std::string(12, '.'));
+  top.replace(104, 12, std::string(12, '.'));
+  rows.push_back(top);
+  for (int i = 0; i < 40; ++i) rows.push_back("#" + std::string(118, '.') + "#");
+  rows.push_back(std::string(120, '#'));
+  return testing::GridFromAscii(rows, 0.05);
+}
+
+RobotReport Following(int64_t target_id, const Eigen::Vector2d& target, double drest) {
+  RobotReport r = Report(NavState::kOperation);
+  r.has_target = true;
+  r.target_id = target_id;
+  r.target = target;
+  r.drest = drest;
+  r.outcome = nav::TargetOutcome::kActive;
+  return r;
+}
+
+TEST_CASE("a restarted decider adopts the targets robots follow and sends them no new one",
+          "[decide]") {
+  // Jade, at the west end, is on her way to the east door, which her predecessor gave her;
+  // the west door is far better for her now. Luna, at the east end, has reached her target.
+  const MapGroup group{"Jade_Luna",
+                       RoomWithTwoDoors(),
+                       {{"Jade", Rigid2::Identity()}, {"Luna", Rigid2::Identity()}}};
+  const Eigen::Vector2d east_door(5.5, 2.075), west_door(0.5, 2.075);
+  constexpr int64_t kHeldId = 7;
+  const double start = 20.0;
+  Decider decider({"Jade", "Luna"}, FastEnd());
+  decider.StartTargetIdsAt(20001);
+  decider.ReportPose("Jade", Rigid2(0.5, 0.5, 0.0), start);
+  decider.ReportPose("Luna", Rigid2(5.5, 0.5, 0.0), start);
+  decider.ReportStatus("Jade", Following(kHeldId, east_door, 5.5), start);
+  RobotReport reached = Report(NavState::kStopped);
+  reached.target_id = 8;
+  reached.target = {5.5, 0.6};
+  reached.outcome = nav::TargetOutcome::kReached;
+  decider.ReportStatus("Luna", reached, start);
+
+  // Every round of the grace period: Jade's held target is sent again as it stands, and the
+  // idle Luna gets the frontier Jade does not hold.
+  for (double t = start; t < start + decider.options().adopt_grace_s; t += 1.0) {
+    INFO("t = " << t);
+    decider.ReportStatus("Jade", Following(kHeldId, east_door, 5.5), t);
+    const RoundResult round = decider.Decide(t, {group});
+    const TargetCommand* jade = CommandFor(round, "Jade");
+    REQUIRE(jade);
+    CHECK_FALSE(jade->cancel);
+    CHECK(jade->target_id == kHeldId);
+    CHECK(jade->branch == Branch::kAdopted);
+    CHECK((jade->point - east_door).norm() < 1e-9);
+    if (t == start) {
+      const TargetCommand* luna = CommandFor(round, "Luna");
+      REQUIRE(luna);
+      REQUIRE_FALSE(luna->cancel);
+      CHECK(luna->target_id >= 20001);
+      CHECK((luna->point - west_door).norm() < 0.1);
+      decider.ReportStatus("Luna", Following(luna->target_id, luna->point, 5.0), t + 0.5);
+    }
+  }
+
+  // Without the grace, the same first round would send Jade elsewhere at once (Luna, next to
+  // the east door, takes it over).
+  DeciderOptions no_grace = FastEnd();
+  no_grace.adopt_grace_s = 0.0;
+  Decider hasty({"Jade", "Luna"}, no_grace);
+  hasty.ReportPose("Jade", Rigid2(0.5, 0.5, 0.0), start);
+  hasty.ReportPose("Luna", Rigid2(5.5, 0.5, 0.0), start);
+  hasty.ReportStatus("Jade", Following(kHeldId, east_door, 5.5), start);
+  hasty.ReportStatus("Luna", reached, start);
+  const TargetCommand* jade = CommandFor(hasty.Decide(start, {group}), "Jade");
+  REQUIRE(jade);
+  CHECK_FALSE(jade->cancel);
+  CHECK(jade->target_id != kHeldId);
+}
+
+TEST_CASE("a restarted decider holds back a target a robot's first status gave up on", "[decide]") {
+  const MapGroup jade{"Jade", RoomWithDoor(), {{"Jade", Rigid2::Identity()}}};
+  Decider decider({"Jade"}, FastEnd());
+  decider.ReportPose("Jade", Rigid2(0.5, 0.5, 0.0), 10.0);
+  RobotReport gave_up = Report(NavState::kStopped);
+  gave_up.target_id = 5;
+  gave_up.target = {2.3, 2.075};  // the door
+  gave_up.outcome = nav::TargetOutcome::kGaveUpNoProgress;
+  decider.ReportStatus("Jade", gave_up, 10.0);
+  const RoundResult round = decider.Decide(10.0, {jade});
+  REQUIRE(CommandFor(round, "Jade"));
+  CHECK(CommandFor(round, "Jade")->cancel);  // held back from her, as by her predecessor
+  CHECK(round.num_frontiers == 1);
+}
+
+TEST_CASE("a robot whose navigator restarted gets its held target back", "[decide]") {
+  const MapGroup jade{"Jade", RoomWithDoor(), {{"Jade", Rigid2::Identity()}}};
+  Decider decider({"Jade"}, FastEnd());
+  decider.ReportPose("Jade", Rigid2(0.5, 0.5, 0.0), 0.0);
+  decider.ReportStatus("Jade", Report(NavState::kStopped), 0.0);
+  const TargetCommand held = *CommandFor(decider.Decide(0.0, {jade}), "Jade");
+  REQUIRE_FALSE(held.cancel);
+  decider.ReportStatus("Jade", Following(held.target_id, held.point, 2.0), 1.0);
+  decider.Decide(1.0, {jade});
+
+  // The new navigator knows of no target: it waits for its inputs, then stands idle.
+  const NavState state = GENERATE(NavState::kPause, NavState::kStopped);
+  INFO("state " << NavStateName(state));
+  decider.ReportStatus("Jade", Report(state), 5.0);
+  const RoundResult round = decider.Decide(5.0, {jade});
+  const TargetCommand* again = CommandFor(round, "Jade");
+  REQUIRE(again);
+  CHECK_FALSE(again->cancel);
+  CHECK(again->target_id == held.target_id);
+  CHECK((again->point - held.point).norm() < 1e-9);
+}
+
 TEST_CASE("solo explorer picks a reachable frontier of the robot's own map", "[decide]") {
   const OccupancyGrid map = RoomWithDoor();
   const nav::CostMap cost_map = nav::BuildCostMap(map, nav::CostMapOptions{});
