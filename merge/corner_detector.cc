@@ -40,7 +40,10 @@ class RingTest {
       occupied += c == kClassOccupied;
       unknown += c == kClassUnknown;
     }
-    if (occupied < 2 || occupied > 2 * max_arc_ || unknown > max_unknown_) return false;
+    // A ring with no gap is inside a blob, and TwoWalls needs a gap to start from.
+    if (occupied < 2 || occupied >= n_ || occupied > 2 * max_arc_ || unknown > max_unknown_) {
+      return false;
+    }
     std::memcpy(ring + n_, ring, n_);
     double run_centre[2];
     if (!TwoWalls(ring, run_centre)) return false;

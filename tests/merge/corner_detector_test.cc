@@ -79,6 +79,19 @@ TEST_CASE("corner detector finds nothing on straight walls, free or unknown grid
   CHECK(detector.Detect(ClassifyGrid(OccupancyGrid())).empty());
 }
 
+TEST_CASE("corner detector finds nothing in a blob whose rings have no gap, whatever the options") {
+  GridGeometry g;
+  g.width = 60;
+  g.height = 40;
+  OccupancyGrid blob(g, kCellOccupied);
+  blob.at(30, 20) = kCellFree;  // so that its neighbours are tested, with full rings around them
+  CornerDetectorOptions wide_walls;
+  wide_walls.ring_samples = 16;
+  wide_walls.max_arc_samples = 8;  // two walls may cover the whole ring
+  CHECK(CornerDetector(wide_walls).Detect(ClassifyGrid(blob)).empty());
+  CHECK(CornerDetector(CornerDetectorOptions()).Detect(ClassifyGrid(blob)).empty());
+}
+
 TEST_CASE("corner detector caps the number of corners by support") {
   CornerDetectorOptions options;
   options.max_corners = 2;
