@@ -1,11 +1,14 @@
 #include "launcher/experiment_command.h"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -384,17 +387,24 @@ pid_t StartJob(const Job& job, const ExperimentArgs& args, const std::string& bi
     argv.push_back("--time-limit");
     argv.push_back(std::to_string(*args.time_limit));
   }
+  // Everything the child needs is made before the fork: after it, only async-signal-safe
+  // calls (the allocator's locks may be held by a thread of the parent's libraries).
+  std::vector<char*> c_argv;
+  for (auto& a : argv) c_argv.push_back(a.data());
+  c_argv.push_back(nullptr);
+  fs::create_directories(job.out_dir);
+  const std::string log = job.out_dir + ".log";
+  const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (log_fd < 0) throw std::runtime_error("cannot write " + log + ": " + std::strerror(errno));
   const pid_t pid = fork();
   if (pid == 0) {
-    const std::string log = job.out_dir + ".log";
-    fs::create_directories(job.out_dir);
-    freopen(log.c_str(), "w", stdout);
-    std::vector<char*> c_argv;
-    for (auto& a : argv) c_argv.push_back(a.data());
-    c_argv.push_back(nullptr);
+    dup2(log_fd, STDOUT_FILENO);
     execv(c_argv[0], c_argv.data());
     _exit(127);
   }
+  const int fork_error = errno;
+  ::close(log_fd);
+  if (pid < 0) throw std::runtime_error("fork: " + std::string(std::strerror(fork_error)));
   return pid;
 }
 
@@ -492,7 +502,14 @@ int RunExperimentCommand(const ExperimentArgs& args, const std::string& bin_dir)
   std::ostream& progress = args.json ? std::cerr : std::cout;
   progress << "mrslam experiment: " << jobs.size() << " runs, " << args.jobs << " at a time, in "
            << out << "\n";
-  const int failures = RunJobs(jobs, args, bin_dir, progress);
+  int failures = 0;
+  try {
+    failures = RunJobs(jobs, args, bin_dir, progress);
+  } catch (const std::exception& e) {
+    // A job's folder or log that cannot be made: no run of it can be recorded.
+    std::cerr << "mrslam experiment: " << e.what() << "\n";
+    return 4;
+  }
   const std::vector<ExperimentRow> rows = SummariseExperiment(ReadReports(jobs));
   std::string md;
   try {
