@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -136,6 +137,7 @@ pid_t ProcessGroup::Start(const ProcessSpec& spec) {
     child.log_fd = open(log_path.c_str(),
                         O_WRONLY | O_CREAT | (restart ? O_APPEND : O_TRUNC) | O_CLOEXEC, 0644);
   }
+  if (restart) child.cpu_s = previous->second.cpu_s;
   children_[spec.name] = child;
   return pid;
 }
@@ -147,10 +149,7 @@ bool ProcessGroup::Kill(const std::string& name) {
   Child& child = it->second;
   if (kill(child.pid, SIGKILL) != 0) return false;
   // Reaped here, so that a restart right after finds it gone; Reap() still reports it.
-  int status = 0;
-  waitpid(child.pid, &status, 0);
-  child.running = false;
-  child.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  WaitFor(&child, 0);
   killed_.emplace_back(name, child.exit_code);
   return true;
 }
@@ -226,13 +225,7 @@ std::vector<std::pair<std::string, int>> ProcessGroup::Reap() {
   ended.swap(killed_);
   for (auto& [name, child] : children_) {
     if (!child.running) continue;
-    int status = 0;
-    const pid_t r = waitpid(child.pid, &status, WNOHANG);
-    if (r == child.pid) {
-      child.running = false;
-      child.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      ended.emplace_back(name, child.exit_code);
-    }
+    if (WaitFor(&child, WNOHANG)) ended.emplace_back(name, child.exit_code);
   }
   return ended;
 }
@@ -241,6 +234,23 @@ bool ProcessGroup::Running(const std::string& name) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto it = children_.find(name);
   return it != children_.end() && it->second.running;
+}
+
+double ProcessGroup::CpuSeconds(const std::string& name) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = children_.find(name);
+  return it == children_.end() ? 0.0 : it->second.cpu_s;
+}
+
+bool ProcessGroup::WaitFor(Child* child, int flags) {
+  int status = 0;
+  rusage usage{};
+  if (wait4(child->pid, &status, flags, &usage) != child->pid) return false;
+  child->running = false;
+  child->exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  const auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec * 1e-6; };
+  child->cpu_s += seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  return true;
 }
 
 int ProcessGroup::ExitCode(const std::string& name) const {
@@ -273,10 +283,7 @@ void ProcessGroup::StopAll() {
     if (!child.running) continue;
     std::cerr << "mrslam: " << name << " ignored SIGTERM; killing it\n";
     kill(child.pid, SIGKILL);
-    int status = 0;
-    waitpid(child.pid, &status, 0);
-    child.running = false;
-    child.exit_code = 128 + SIGKILL;
+    WaitFor(&child, 0);
   }
 }
 

@@ -48,6 +48,8 @@ class ProcessGroup {
   void StopAll();
   // Exit code of a child that has ended, or -1.
   int ExitCode(const std::string& name) const;
+  // CPU seconds (user + system) of every run of `name` that has ended, restarts included.
+  double CpuSeconds(const std::string& name) const;
 
  private:
   struct Child {
@@ -55,9 +57,12 @@ class ProcessGroup {
     int output_fd = -1;
     bool running = false;
     int exit_code = -1;
+    double cpu_s = 0.0;  // of its ended runs
     std::string partial_line;
     int log_fd = -1;
   };
+  // Reaps the child when it has ended (flags: 0 to wait, WNOHANG not to); true when it did.
+  static bool WaitFor(Child* child, int flags);
   void PumpOutput();
   void ForwardLine(const std::string& name, Child* child, const std::string& line);
 

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -94,6 +95,25 @@ bool WriteCoverageCsv(const nlohmann::json& report, const std::string& csv_path)
   return static_cast<bool>(csv.flush());
 }
 
+// Where the run's CPU went: each process's user + system seconds, restarts included.
+void WriteCpuTable(const nlohmann::json& report, std::ostream& md) {
+  md << "## CPU\n\n"
+     << Number(report.value("cpu_s", nlohmann::json()), 1, " s") << " of CPU in all, for "
+     << Number(report["sim_time_s"], 1, " s")
+     << " of simulated time.\n\n| process | CPU | restarts | exit code |\n|---|---|---|---|\n";
+  const nlohmann::json sim = report.value("sim", nlohmann::json::object());
+  md << "| sim | " << Number(sim.value("cpu_s", nlohmann::json()), 1, " s") << " | – | "
+     << sim.value("exit_code", -1) << " |\n";
+  md << "| launcher (monitor and report) | "
+     << Number(report.value("launcher_cpu_s", nlohmann::json()), 1, " s") << " | – | – |\n";
+  for (const auto& p : report.value("processes", nlohmann::json::array())) {
+    md << "| " << p.value("name", "?") << " | "
+       << Number(p.value("cpu_s", nlohmann::json()), 1, " s") << " | " << p.value("restarts", 0)
+       << " | " << p.value("exit_code", -1) << " |\n";
+  }
+  md << "\n";
+}
+
 void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   namespace fs = std::filesystem;
   const bool have_plot = WriteCoveragePlot(report, (fs::path(dir) / "coverage.png").string());
@@ -143,6 +163,7 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   }
   md << "\n";
   if (have_plot) md << "## Coverage over time\n\n![coverage](coverage.png)\n\n";
+  WriteCpuTable(report, md);
   md << "The coverage series is also in `coverage.csv` (t_s, then the team's and each robot's "
         "coverage as fractions of the reachable free area).\n\n";
   md << "Maps: `maps/` holds each robot's final map and the merged map (map_server pairs) and "

@@ -1,6 +1,7 @@
 #include "launcher/run_command.h"
 
 #include <netinet/in.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -212,9 +213,18 @@ struct RunOutcome {
   int sim_exit = -1;
   bool interrupted = false;
   double wall_time = 0.0;
+  double sim_cpu_s = 0.0;
+  double launcher_cpu_s = 0.0;  // its own threads: the monitor, the pump, the supervisor
   nlohmann::json ended_early = nlohmann::json::array();
   nlohmann::json processes = nlohmann::json::array();
 };
+
+double OwnCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec * 1e-6; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
 
 std::string JoinComma(const std::vector<std::string>& items) {
   std::string joined;
@@ -623,8 +633,11 @@ bool RunSupervisor::Run(RunOutcome* outcome) {
     outcome->processes.push_back({{"name", spec.name},
                                   {"restarts", schedule_.restarts(spec.name)},
                                   {"killed_by_fault", schedule_.WasKilled(spec.name)},
-                                  {"exit_code", group.ExitCode(spec.name)}});
+                                  {"exit_code", group.ExitCode(spec.name)},
+                                  {"cpu_s", group.CpuSeconds(spec.name)}});
   }
+  outcome->sim_cpu_s = group.CpuSeconds("sim");
+  outcome->launcher_cpu_s = OwnCpuSeconds();
   outcome->wall_time = WallSeconds() - wall_start;
   return true;
 }
@@ -725,9 +738,14 @@ nlohmann::json BuildReport(const RunArgs& args, const RunPlan& plan, const RunOu
       {"ticks", sim_summary.value("ticks", 0)},
       {"resent_ticks", sim_summary.value("resent_ticks", 0)},
       {"dropped_participants", sim_summary.value("dropped_participants", nlohmann::json::array())},
-      {"exit_code", outcome.sim_exit}};
+      {"exit_code", outcome.sim_exit},
+      {"cpu_s", outcome.sim_cpu_s}};
   report["processes_ended_early"] = outcome.ended_early;
   report["processes"] = outcome.processes;
+  report["launcher_cpu_s"] = outcome.launcher_cpu_s;
+  double cpu = outcome.sim_cpu_s + outcome.launcher_cpu_s;
+  for (const auto& p : outcome.processes) cpu += p.value("cpu_s", 0.0);
+  report["cpu_s"] = cpu;
   report["messages"] = heard["messages"];
   report["faults"] = heard["faults"];
   report["robots"] = RobotReports(plan, sim_summary, heard);

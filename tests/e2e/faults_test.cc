@@ -162,7 +162,8 @@ void CheckRestarted(const json& report, const std::string& process, double kille
   CHECK(killed["t"].get<double>() == Approx(killed_at).margin(0.11));
   CHECK(restarted["t"].get<double>() >= killed_at + restart_after - 1e-6);
   CHECK(Process(report, process)["restarts"] == 1);
-  CHECK(report["sim"]["dropped_participants"].empty());  // it rejoined with a hello
+  CHECK(Process(report, process)["cpu_s"].get<double>() > 0.0);  // both of its runs, summed
+  CHECK(report["sim"]["dropped_participants"].empty());          // it rejoined with a hello
 }
 
 TEST_CASE("merge killed and restarted mid-run: it merges again and the run finishes") {

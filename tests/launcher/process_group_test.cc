@@ -110,5 +110,33 @@ TEST_CASE("process group: a program that cannot be executed says why in its log"
   fs::remove_all(dir);
 }
 
+TEST_CASE("process group: a process's CPU seconds are summed over its restarts") {
+  const fs::path dir =
+      fs::temp_directory_path() / ("mrslam_process_group_cpu_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  ProcessGroupOptions options;
+  options.log_dir = dir.string();
+  options.echo = false;
+  ProcessGroup group(options);
+  // Busy for a fixed amount of work, not of time: about half a CPU second.
+  const ProcessSpec busy{
+      "busy", {"/bin/sh", "-c", "i=0; while [ $i -lt 300000 ]; do i=$((i+1)); done"}, {}};
+  CHECK(group.CpuSeconds("busy") == 0.0);
+  double after_each[2] = {0.0, 0.0};
+  for (double& cpu : after_each) {
+    group.Start(busy);
+    while (group.Running("busy")) {
+      group.Reap();
+      usleep(10000);
+    }
+    CHECK(group.ExitCode("busy") == 0);
+    cpu = group.CpuSeconds("busy");
+  }
+  CHECK(after_each[0] > 0.05);
+  CHECK(after_each[1] > 1.5 * after_each[0]);
+  group.StopAll();
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mrslam::launcher
