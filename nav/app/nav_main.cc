@@ -176,10 +176,13 @@ class NavProcess {
     status.detail = nav_status.detail;
     status.outcome = Wire(nav_status.outcome);
     node_->Publish(lcmio::StatusChannel(robot_), &status);
-    // Each change of state or detail, for reading a run afterwards (logs/nav_<ROBOT>.log).
-    if (status.state != last_logged_state_ || status.detail != last_logged_detail_) {
+    // Each change of state, detail or target, for reading a run afterwards
+    // (logs/nav_<ROBOT>.log).
+    if (status.state != last_logged_state_ || status.detail != last_logged_detail_ ||
+        status.target_id != last_logged_target_id_) {
       last_logged_state_ = status.state;
       last_logged_detail_ = status.detail;
+      last_logged_target_id_ = status.target_id;
       std::cerr << "nav: t=" << tick.utime * 1e-6 << " " << robot_ << " "
                 << NavStateName(nav_status.state) << ": " << status.detail << " (target "
                 << status.target_id << ")\n";
@@ -224,6 +227,7 @@ class NavProcess {
   size_t last_path_size_ = 0;
   int8_t last_logged_state_ = -1;
   std::string last_logged_detail_;
+  int64_t last_logged_target_id_ = -1;
   Eigen::Vector2d last_path_end_ = Eigen::Vector2d::Zero();
   double last_path_publish_s_ = -1e9;
 };
