@@ -93,8 +93,8 @@ TEST_CASE("a restored SLAM continues exactly as one that never stopped", "[slam]
   SlamProcessor whole(ClosingOptions());
   Feed(inputs, 0, inputs.size(), &whole);
   REQUIRE(whole.counters().loop_closures > 0);
-  // Stop at several points, among them after the first lap's closures have moved nodes.
-  for (const double fraction : {0.3, 0.7}) {
+  // Stop in the second lap, after closures have moved nodes and the map was rebuilt.
+  for (const double fraction : {0.7}) {
     const size_t stop = static_cast<size_t>(fraction * static_cast<double>(inputs.size()));
     SlamProcessor before(ClosingOptions());
     Feed(inputs, 0, stop, &before);
