@@ -98,6 +98,7 @@ TEST_CASE("a restored SLAM continues exactly as one that never stopped", "[slam]
     const size_t stop = static_cast<size_t>(fraction * static_cast<double>(inputs.size()));
     SlamProcessor before(ClosingOptions());
     Feed(inputs, 0, stop, &before);
+    REQUIRE(before.counters().map_rebuilds > 0);
     SlamProcessor after(ClosingOptions());
     after.Restore(before.State());
     CheckSameProcessor(before, after);
