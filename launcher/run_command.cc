@@ -520,6 +520,8 @@ class RunSupervisor {
 void RunSupervisor::Restart(const std::string& name, const std::string& why) {
   const ProcessSpec* spec = SpecOf(name);
   if (spec == nullptr) return;
+  // The clock waits for it to join, so that it misses the same simulated time on every run.
+  if (Expected(name)) monitor_->AwaitJoin(name);
   try {
     live_group_->Start(*spec);
   } catch (const std::exception& e) {

@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "common/map_image.h"
+#include "common/wall_clock.h"
 #include "lcmio/channels.h"
 #include "lcmio/grid_message.h"
 #include "lcmio/message_counts.h"
@@ -111,6 +112,7 @@ void RunMonitor::Start() {
       const bool repeat = now >= next_bye;
       if (repeat) next_bye = now + 1.0;
       FlushOutbox(repeat);
+      ReleaseJoinedClock(WallSeconds());
     }
   });
 }
@@ -142,6 +144,30 @@ void RunMonitor::FlushOutbox(bool repeat_byes) {
     msg.detail = f.detail;
     node_->Publish(lcmio::kFaultChannel, &msg);
   }
+}
+
+void RunMonitor::AwaitJoin(const std::string& participant) {
+  if (!config_.lockstep) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  awaiting_join_.insert(participant);
+  join_deadline_wall_s_ = WallSeconds() + config_.join_wait_s;
+  node_->HoldAcks();
+}
+
+void RunMonitor::ReleaseJoinedClock(double wall_s) {
+  std::vector<std::string> late;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!node_->acks_held()) return;
+    if (!awaiting_join_.empty() && wall_s < join_deadline_wall_s_) return;
+    late.assign(awaiting_join_.begin(), awaiting_join_.end());
+    awaiting_join_.clear();
+  }
+  for (const auto& name : late) {
+    std::cerr << "mrslam run: " << name << " has not joined the clock after " << config_.join_wait_s
+              << " s; the run goes on without waiting for it\n";
+  }
+  node_->ReleaseAcks();
 }
 
 void RunMonitor::ForgetGone(const std::string& participant) {
@@ -209,6 +235,17 @@ void RunMonitor::Count(const std::string& channel, const void* data, int size) {
 
 // The handlers take the lock themselves: each runs after Count, in a call of its own.
 void RunMonitor::SubscribeTeamChannels() {
+  // Unheld: while the launcher holds its acknowledgement no new tick comes to deliver them.
+  node_->SubscribeUnheld<mrslam::participant_t>(lcmio::kParticipantsChannel,
+                                                [this](const mrslam::participant_t& p) {
+                                                  if (p.kind != mrslam::participant_t::KIND_HELLO)
+                                                    return;
+                                                  {
+                                                    std::lock_guard<std::mutex> lock(mutex_);
+                                                    awaiting_join_.erase(p.participant);
+                                                  }
+                                                  ReleaseJoinedClock(WallSeconds());
+                                                });
   node_->SubscribeUnheld<mrslam::fault_t>(lcmio::kFaultChannel,
                                           [this](const mrslam::fault_t& fault) {
                                             std::lock_guard<std::mutex> lock(mutex_);

@@ -9,6 +9,7 @@
 #include <mrslam/fault_t.hpp>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -38,6 +39,9 @@ class RunMonitor {
     // drift of it and of the global frame's robot, is a wrong merge.
     double wrong_placement_m = 0.5;
     double wrong_placement_deg = 5.0;
+    // How long the clock waits for a restarted participant to join (wall s): less than the
+    // sim's participant timeout, after which it would drop the launcher itself.
+    double join_wait_s = 5.0;
   };
   explicit RunMonitor(const Config& config);
   static constexpr const char* kParticipantName = "launcher";
@@ -97,6 +101,11 @@ class RunMonitor {
   // for it at start-up nor for its acknowledgements. Repeated until ForgetGone (a restart).
   void AnnounceGone(const std::string& participant);
   void ForgetGone(const std::string& participant);
+  // Holds the clock (the launcher's acknowledgements) until `participant`, about to be
+  // restarted, has said hello, or join_wait_s passed: a restart then happens at the same
+  // simulated time however long the process takes to start. Call before starting it; safe
+  // from any thread.
+  void AwaitJoin(const std::string& participant);
   // Publishes a fault_t on FAULTS (source "launcher") from the monitor's thread, soon.
   void AnnounceFault(const std::string& kind, const std::string& subject,
                      const std::string& detail);
@@ -119,6 +128,9 @@ class RunMonitor {
   void HandleFault(const mrslam::fault_t& fault);
   // Sends queued BYEs and faults; on the monitor's thread only (the Node is not thread-safe).
   void FlushOutbox(bool repeat_byes);
+  // Releases the clock once every awaited participant has joined or the wait timed out; on
+  // the monitor's thread only.
+  void ReleaseJoinedClock(double wall_s);
   // The team's knowledge placed in the world: the global map through its reference robot,
   // and every robot's own map that is not in it. Caller holds mutex_.
   std::vector<PlacedGrid> TeamMaps() const;
@@ -156,7 +168,9 @@ class RunMonitor {
   std::vector<std::string> gone_;  // guarded by mutex_
   // Each process's last report of the messages it dropped (FAULTS, kind message_counts).
   std::map<std::string, lcmio::NodeCounters> process_counts_;
-  size_t gone_sent_ = 0;  // how many of gone_ had a BYE already
+  size_t gone_sent_ = 0;                 // how many of gone_ had a BYE already
+  std::set<std::string> awaiting_join_;  // restarted, not heard yet; guarded by mutex_
+  double join_deadline_wall_s_ = 0.0;
   struct OutgoingFault {
     std::string kind, subject, detail;
   };

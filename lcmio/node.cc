@@ -249,9 +249,10 @@ void Node::HandleTick(const mrslam::clock_tick_t& tick) {
     listed_by_sim_ = std::find(tick.participants.begin(), tick.participants.end(), options_.name) !=
                      tick.participants.end();
   }
+  last_tick_lockstep_ = tick.lockstep && options_.lockstep;
   if (tick.tick <= last_tick_) {
     // A repeated tick means our ack was lost: acknowledge again, but don't redo the work.
-    if (tick.lockstep && options_.lockstep && listed_by_sim_) SendAck(last_tick_);
+    if (last_tick_lockstep_ && listed_by_sim_ && !acks_held_) SendAck(last_tick_);
     return;
   }
   last_tick_ = tick.tick;
@@ -265,7 +266,12 @@ void Node::HandleTick(const mrslam::clock_tick_t& tick) {
       NoteHandlerError(kClockChannel, e.what());
     }
   }
-  if (tick.lockstep && options_.lockstep && listed_by_sim_) SendAck(tick.tick);
+  if (last_tick_lockstep_ && listed_by_sim_ && !acks_held_) SendAck(tick.tick);
+}
+
+void Node::ReleaseAcks() {
+  if (!acks_held_.exchange(false)) return;
+  if (last_tick_lockstep_ && listed_by_sim_ && last_tick_ >= 0) SendAck(last_tick_);
 }
 
 bool Node::SpinOnce(int timeout_ms) {

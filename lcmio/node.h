@@ -2,6 +2,7 @@
 #define MRSLAM_LCMIO_NODE_H_
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <iostream>
@@ -124,6 +125,13 @@ class Node {
 
   void SendHello();
   void SendBye();
+  // Lockstep: withholds this node's acknowledgements, from the current tick on, until
+  // ReleaseAcks, so that the clock waits for whatever this node waits for (a restarted
+  // participant to join). Safe from another thread; ReleaseAcks is not.
+  void HoldAcks() { acks_held_ = true; }
+  // Acknowledges the latest tick if it was held.
+  void ReleaseAcks();
+  bool acks_held() const { return acks_held_; }
   // Publishes the dropped-message counters as a fault_t (kind kMessageCountsFault) on FAULTS.
   void ReportCounters();
 
@@ -203,6 +211,8 @@ class Node {
   int64_t last_tick_ = -1;
   int64_t last_tick_utime_ = 0;
   bool listed_by_sim_ = false;
+  bool last_tick_lockstep_ = false;
+  std::atomic<bool> acks_held_{false};
   double last_hello_wall_s_ = -1e9;
   double last_counts_report_wall_s_ = -1e9;
   // What the last report said; none yet: every node reports at least once, so that the
