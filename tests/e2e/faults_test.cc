@@ -208,6 +208,43 @@ TEST_CASE("a robot's SLAM killed and restarted continues in its frame: its figur
   REQUIRE(luna["placement_error_m"].is_number());
   CHECK(luna["placement_error_m"].get<double>() < 0.1);
   CHECK(report["merge"]["wrong_merges"] == 0);
+  // The clock waited for the restarted SLAM to join, so it missed the same scans again.
+  const json again = Run("fault_slam_restart.yaml");
+  CHECK(again["sim_time_s"] == report["sim_time_s"]);
+  CHECK(Robot(again, "Luna")["ate_rmse_m"] == luna["ate_rmse_m"]);
+  CHECK(Robot(again, "Luna")["final_pose"] == luna["final_pose"]);
+}
+
+// The combined faults of issue #25 on the office: 30 % loss, a robot killed, then the merger,
+// decide and a SLAM killed and restarted. Nothing any robot mapped may be lost, and the report
+// must stay true to ground truth for every robot.
+TEST_CASE("combined faults on the office: every robot merged, figures true, 97 % covered") {
+  std::string out_dir;
+  const json report = Run("fault_combined_office.yaml", &out_dir);
+  CheckFinished(report);
+  CHECK(report["coverage"].get<double>() >= 0.97);
+  CheckRestarted(report, "merge", 60.0, 5.0);
+  CheckRestarted(report, "decide", 80.0, 3.0);
+  INFO(report["faults"].dump());
+  CHECK(Fault(report, "process_restarted", "slam_Mars").is_object());
+  CHECK(report["merge"]["wrong_merges"] == 0);
+  const std::string group = report["merge"]["global_group"].get<std::string>();
+  INFO("final global group " << group << "; robots " << report["robots"].dump());
+  for (const std::string robot : {"Jade", "Luna", "Mars"}) {
+    INFO(robot);
+    // Luna died at 40 s, before the merger's restart: only its checkpoint still has her map.
+    CHECK(group.find(robot) != std::string::npos);
+    CHECK(Robot(report, robot)["merged"] == true);
+    REQUIRE(Robot(report, robot)["ate_rmse_m"].is_number());
+    REQUIRE(Robot(report, robot)["placement_error_m"].is_number());
+    // A run without faults places and tracks each robot within a few cm; a SLAM that came back
+    // in a new frame, or a wrong merge, would be metres off.
+    CHECK(Robot(report, robot)["ate_rmse_m"].get<double>() < 0.1);
+    CHECK(Robot(report, robot)["placement_error_m"].get<double>() < 0.1);
+  }
+  std::ifstream log(fs::path(out_dir) / "logs" / "slam_Mars.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  CHECK(text.find("slam_Mars: restored ") != std::string::npos);
 }
 
 TEST_CASE("decide killed and restarted mid-run: it decides again and the run finishes") {
