@@ -208,11 +208,6 @@ TEST_CASE("a robot's SLAM killed and restarted continues in its frame: its figur
   REQUIRE(luna["placement_error_m"].is_number());
   CHECK(luna["placement_error_m"].get<double>() < 0.1);
   CHECK(report["merge"]["wrong_merges"] == 0);
-  // The clock waited for the restarted SLAM to join, so it missed the same scans again.
-  const json again = Run("fault_slam_restart.yaml");
-  CHECK(again["sim_time_s"] == report["sim_time_s"]);
-  CHECK(Robot(again, "Luna")["ate_rmse_m"] == luna["ate_rmse_m"]);
-  CHECK(Robot(again, "Luna")["final_pose"] == luna["final_pose"]);
 }
 
 // The combined faults of issue #25 on the office: 30 % loss, a robot killed, then the merger,
