@@ -8,6 +8,7 @@
 #include <ctime>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,6 +39,7 @@ struct Result {
   uint64_t seed = 0;
   double duration_s = 0, route_length_m = 0, ate_rmse = 0, ate_max = 0, rpe_1m = 0;
   double reconstruction_cm = 0, occupied_within_2_cells = 0, scan_ms_median = 0, scan_ms_p99 = 0;
+  double scan_ms_mean = 0;  // amortised: every scan's CPU, closures and rebuilds included
   // The trajectory as known at the end: each scan's pose relative to the newest node at its
   // time, carried by that node's final optimised pose (= the online ATE without loop closure).
   double final_ate_rmse = 0;
@@ -63,6 +65,11 @@ double Percentile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
   const size_t i = std::min(values.size() - 1, static_cast<size_t>(q * (values.size() - 1) + 0.5));
   return values[i];
+}
+
+double Mean(const std::vector<double>& values) {
+  if (values.empty()) return 0.0;
+  return std::accumulate(values.begin(), values.end(), 0.0) / values.size();
 }
 
 double verbose_from = 0.0, verbose_to = 0.0;  // print every scan in this window
@@ -179,6 +186,7 @@ Result RunCase(const Case& c, const SlamOptions& slam_options, double min_second
   r.rejected = slam.counters().rejected_matches;
   r.scan_ms_median = Percentile(scan_ms, 0.5);
   r.scan_ms_p99 = Percentile(scan_ms, 0.99);
+  r.scan_ms_mean = Mean(scan_ms);
   if (verbose) {
     // Each constraint against the truth: how far its measured relative pose is off, and the
     // standard deviations it claims.
@@ -272,7 +280,7 @@ Result RunCase(const Case& c, const SlamOptions& slam_options, double min_second
 // several seeds are summarised by their means.
 void PrintMeans(const std::string& scenario, const std::vector<Result>& all) {
   double ate = 0, ate_max = 0, rpe = 0, reconstruction = 0, median = 0, p99 = 0, final_ate = 0;
-  double closures = 0, rebuilds = 0;
+  double closures = 0, rebuilds = 0, amortised = 0;
   int n = 0;
   for (const Result& r : all) {
     if (r.scenario != scenario) continue;
@@ -282,6 +290,7 @@ void PrintMeans(const std::string& scenario, const std::vector<Result>& all) {
     reconstruction += r.reconstruction_cm;
     median += r.scan_ms_median;
     p99 += r.scan_ms_p99;
+    amortised += r.scan_ms_mean;
     final_ate += r.final_ate_rmse;
     closures += r.loop_closures;
     rebuilds += r.map_rebuilds;
@@ -290,10 +299,10 @@ void PrintMeans(const std::string& scenario, const std::vector<Result>& all) {
   if (n == 0) return;
   std::printf(
       "%-15s mean of %d seeds | ATE rmse %.3f m max %.3f m, final trajectory %.3f m | RPE(1 m) "
-      "%.3f m | recon %.2f cm | scan median %.3f ms p99 %.3f ms | %.1f loop closures, %.1f "
-      "rebuilds\n",
+      "%.3f m | recon %.2f cm | scan amortised %.3f ms median %.3f ms p99 %.3f ms | %.1f loop "
+      "closures, %.1f rebuilds\n",
       scenario.c_str(), n, ate / n, ate_max / n, final_ate / n, rpe / n, reconstruction / n,
-      median / n, p99 / n, closures / n, rebuilds / n);
+      amortised / n, median / n, p99 / n, closures / n, rebuilds / n);
   std::fflush(stdout);
 }
 
@@ -464,6 +473,7 @@ int Main(int argc, char** argv) {
              {"rpe_1m_m", r.rpe_1m},
              {"reconstruction_error_cm", r.reconstruction_cm},
              {"occupied_within_2_cells", r.occupied_within_2_cells},
+             {"scan_ms_mean", r.scan_ms_mean},
              {"scan_ms_median", r.scan_ms_median},
              {"scan_ms_p99", r.scan_ms_p99},
              {"duration_s", r.duration_s},
@@ -488,13 +498,14 @@ int Main(int argc, char** argv) {
         if (!json) {
           std::printf(
               "%-15s seed %2lu %5.0f s %6.1f m | ATE rmse %.3f m max %.3f m | RPE(1 m) %.3f m | "
-              "recon %.2f cm (%.1f%% within 2 cells) | scan median %.3f ms p99 %.3f ms | "
+              "recon %.2f cm (%.1f%% within 2 cells) | scan amortised %.3f ms median %.3f ms p99 "
+              "%.3f ms | "
               "%ld scans, %ld updates, %ld degenerate, %ld rejected, %d collisions | final ATE "
               "%.3f m | loop: %ld searches (%.0f ms), %ld closures, %ld rebuilds (%.0f ms, max "
               "%.1f ms) | local: %ld / %ld | walls: %ld seen %ld times\n",
               r.scenario.c_str(), static_cast<unsigned long>(r.seed), r.duration_s,
               r.route_length_m, r.ate_rmse, r.ate_max, r.rpe_1m, r.reconstruction_cm,
-              100.0 * r.occupied_within_2_cells, r.scan_ms_median, r.scan_ms_p99,
+              100.0 * r.occupied_within_2_cells, r.scan_ms_mean, r.scan_ms_median, r.scan_ms_p99,
               static_cast<long>(r.scans), static_cast<long>(r.map_updates),
               static_cast<long>(r.degenerate), static_cast<long>(r.rejected), r.collisions,
               r.final_ate_rmse, static_cast<long>(r.loop_searches), r.search_ms_total,
@@ -508,7 +519,7 @@ int Main(int argc, char** argv) {
       if (!json && seeds.size() > 1) PrintMeans(c.name, all);
     }
     if (run_logs) {
-      LogCaseOptions log_options{logs_dir, logs_only, seeds, !json};
+      LogCaseOptions log_options{logs_dir, logs_only, seeds, !json, options};
       for (auto& row : RunLogCases(log_options)) results.push_back(std::move(row));
     }
   } catch (const InputError& e) {

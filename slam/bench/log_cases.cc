@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <numeric>
 
 #include "common/errors.h"
 #include "datasets/carmen_log.h"
@@ -54,14 +55,16 @@ std::vector<fs::path> FindLogs(const LogCaseOptions& options) {
   return logs;
 }
 
-void PrintRow(const std::string& name, uint64_t seed, const datasets::OfflineSlamFigures& f) {
+// amortised_ms: every scan's CPU over the scans, loop closures and map rebuilds included.
+void PrintRow(const std::string& name, uint64_t seed, const datasets::OfflineSlamFigures& f,
+              double amortised_ms) {
   std::printf(
       "%-15s seed %2lu %4d scans | ATE rmse %.3f m | RPE(1 m) %.3f m | RPE(10 m) %.3f m "
-      "(%.2f %%) | walls within 10 cm %.1f %% | scan median %.2f ms p95 %.2f ms | %ld loop "
-      "closures\n",
+      "(%.2f %%) | walls within 10 cm %.1f %% | scan amortised %.2f ms median %.2f ms p95 %.2f "
+      "ms | %ld loop closures\n",
       name.c_str(), static_cast<unsigned long>(seed), f.scans, f.ate.rmse, f.rpe_1m.translation,
-      f.rpe_10m.translation, f.rpe_10m_percent, 100.0 * f.wall_agreement, f.ms_median, f.ms_p95,
-      static_cast<long>(f.loop_closures));
+      f.rpe_10m.translation, f.rpe_10m_percent, 100.0 * f.wall_agreement, amortised_ms, f.ms_median,
+      f.ms_p95, static_cast<long>(f.loop_closures));
   std::fflush(stdout);
 }
 
@@ -75,10 +78,15 @@ nlohmann::json RunLogCases(const LogCaseOptions& options) {
     for (const uint64_t seed : options.seeds) {
       datasets::OfflineSlamOptions run_options;
       run_options.odometry.seed = seed;
+      run_options.slam = options.slam;
       const datasets::OfflineSlamRun run =
           datasets::RunOfflineSlam(scans, log.has_real_odometry, run_options);
       const datasets::OfflineSlamFigures figures = datasets::EvaluateOfflineSlam(run, run_options);
-      if (options.print) PrintRow(LogName(path), seed, figures);
+      const double amortised_ms =
+          run.scan_ms.empty()
+              ? 0.0
+              : std::accumulate(run.scan_ms.begin(), run.scan_ms.end(), 0.0) / run.scan_ms.size();
+      if (options.print) PrintRow(LogName(path), seed, figures, amortised_ms);
       nlohmann::json row = datasets::OfflineFiguresJson(log, figures);
       row["scenario"] = "log:" + LogName(path);
       row["seed"] = seed;

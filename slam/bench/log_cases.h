@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "slam/slam_processor.h"
+
 namespace mrslam {
 namespace slam {
 
@@ -16,6 +18,7 @@ struct LogCaseOptions {
   std::vector<std::string> only;  // log names to run (file names up to the first '.'); all if empty
   std::vector<uint64_t> seeds = {1};
   bool print = true;  // one table row per run on stdout
+  SlamOptions slam;   // before SlamOptionsForScanSpacing adapts them to each log
 };
 
 // Runs the cases; returns one JSON object per run (OfflineFiguresJson plus name and seed).
