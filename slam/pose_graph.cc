@@ -61,29 +61,36 @@ double CauchyWeight(double squared, double scale) {
   return 1.0 / (1.0 + squared / (scale * scale));
 }
 
-// Adds each pose constraint's Gauss-Newton terms to the gradient and the Hessian's triplets
-// (node 0 is fixed: variable index -1).
+// The first variable of a node or a line, or -1 when the optimisation holds it.
+int NodeVariable(const OptimizationProblem& problem, int node) {
+  return node >= problem.first_free_node ? 3 * (node - problem.first_free_node) : -1;
+}
+
+// Adds the Gauss-Newton terms of the problem's pose constraints to the gradient and the
+// Hessian's triplets.
 void AddConstraintTerms(const std::vector<PoseConstraint>& constraints,
-                        const std::vector<Rigid2>& poses, double robust_scale,
-                        Eigen::VectorXd* gradient, std::vector<Eigen::Triplet<double>>* triplets) {
-  for (const PoseConstraint& c : constraints) {
+                        const std::vector<Rigid2>& poses, const OptimizationProblem& problem,
+                        double robust_scale, Eigen::VectorXd* gradient,
+                        std::vector<Eigen::Triplet<double>>* triplets) {
+  for (const int k : problem.constraints) {
+    const PoseConstraint& c = constraints[k];
     const Linearisation l = Linearise(poses[c.from], poses[c.to], c.relative);
     double weight = 1.0;
     if (c.robust) {
       weight = CauchyWeight(std::max(0.0, l.error.dot(c.information * l.error)), robust_scale);
     }
     const Eigen::Matrix3d information = weight * c.information;
-    const int index[2] = {c.from - 1, c.to - 1};
+    const int index[2] = {NodeVariable(problem, c.from), NodeVariable(problem, c.to)};
     const Eigen::Matrix3d* jacobian[2] = {&l.d_from, &l.d_to};
     for (int a = 0; a < 2; ++a) {
       if (index[a] < 0) continue;
-      gradient->segment<3>(3 * index[a]) += jacobian[a]->transpose() * information * l.error;
+      gradient->segment<3>(index[a]) += jacobian[a]->transpose() * information * l.error;
       for (int b = 0; b < 2; ++b) {
         if (index[b] < 0) continue;
         const Eigen::Matrix3d block = jacobian[a]->transpose() * information * *jacobian[b];
         for (int r = 0; r < 3; ++r) {
           for (int col = 0; col < 3; ++col) {
-            triplets->emplace_back(3 * index[a] + r, 3 * index[b] + col, block(r, col));
+            triplets->emplace_back(index[a] + r, index[b] + col, block(r, col));
           }
         }
       }
@@ -91,17 +98,20 @@ void AddConstraintTerms(const std::vector<PoseConstraint>& constraints,
   }
 }
 
-// Adds each line observation's Cauchy-robust terms; the line's variables start at line_base.
+// Adds the Cauchy-robust terms of the problem's line observations.
 void AddLineObservationTerms(const std::vector<LineObservation>& observations,
                              const std::vector<Rigid2>& poses, const std::vector<GraphLine>& lines,
-                             int line_base, double robust_scale, Eigen::VectorXd* gradient,
+                             const OptimizationProblem& problem, double robust_scale,
+                             Eigen::VectorXd* gradient,
                              std::vector<Eigen::Triplet<double>>* triplets) {
-  for (const LineObservation& o : observations) {
+  for (const int k : problem.observations) {
+    const LineObservation& o = observations[k];
     const LineLinearisation l = LineariseLine(poses[o.node], lines[o.line], o);
     const double weight =
         CauchyWeight(std::max(0.0, l.error.dot(o.information * l.error)), robust_scale);
     const Eigen::Matrix2d information = weight * o.information;
-    const int pose_index = 3 * (o.node - 1), line_index = line_base + 2 * o.line;
+    const int pose_index = NodeVariable(problem, o.node);
+    const int line_index = problem.line_variables[o.line];
     const Eigen::Matrix<double, 3, 2> pose_t_information = l.d_pose.transpose() * information;
     const Eigen::Matrix2d line_t_information = l.d_line.transpose() * information;
     gradient->segment<2>(line_index) += line_t_information * l.error;
@@ -111,7 +121,7 @@ void AddLineObservationTerms(const std::vector<LineObservation>& observations,
         triplets->emplace_back(line_index + r, line_index + col, line_line(r, col));
       }
     }
-    if (o.node == 0) continue;
+    if (pose_index < 0) continue;
     gradient->segment<3>(pose_index) += pose_t_information * l.error;
     const Eigen::Matrix3d pose_pose = pose_t_information * l.d_pose;
     const Eigen::Matrix<double, 3, 2> pose_line = pose_t_information * l.d_line;
@@ -127,22 +137,24 @@ void AddLineObservationTerms(const std::vector<LineObservation>& observations,
   }
 }
 
-// Moves nodes 1.. and the lines by the step; returns the largest (translation, angle) moved,
-// which decide convergence.
-std::pair<double, double> ApplyStep(const Eigen::VectorXd& step, int line_base,
+// Moves the free nodes and lines by the step; returns the largest (translation, angle)
+// moved, which decide convergence.
+std::pair<double, double> ApplyStep(const Eigen::VectorXd& step, const OptimizationProblem& problem,
                                     std::vector<Rigid2>* poses, std::vector<GraphLine>* lines) {
   double max_translation = 0.0, max_angle = 0.0;
-  const int n = static_cast<int>(poses->size()) - 1;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d s = step.segment<3>(3 * i);
-    Rigid2& pose = (*poses)[i + 1];
+  const int num_nodes = static_cast<int>(poses->size());
+  for (int node = problem.first_free_node; node < num_nodes; ++node) {
+    const Eigen::Vector3d s = step.segment<3>(NodeVariable(problem, node));
+    Rigid2& pose = (*poses)[node];
     pose = Rigid2(pose.translation() + s.head<2>(), pose.angle() + s.z());
     max_translation = std::max(max_translation, s.head<2>().norm());
     max_angle = std::max(max_angle, std::abs(s.z()));
   }
   const int num_lines = static_cast<int>(lines->size());
   for (int k = 0; k < num_lines; ++k) {
-    const Eigen::Vector2d s = step.segment<2>(line_base + 2 * k);
+    const int index = problem.line_variables[k];
+    if (index < 0) continue;
+    const Eigen::Vector2d s = step.segment<2>(index);
     (*lines)[k].phi = NormalizeAngle((*lines)[k].phi + s.x());
     (*lines)[k].c += s.y();
   }
@@ -192,37 +204,68 @@ double PoseGraph::RobustWeight(const PoseConstraint& constraint) const {
   return CauchyWeight(std::max(0.0, e.dot(constraint.information * e)), options_.robust_scale);
 }
 
-double PoseGraph::Cost() const {
+OptimizationProblem PoseGraph::Problem(int first_free_node) const {
+  OptimizationProblem problem;
+  problem.first_free_node = std::clamp(first_free_node, 1, std::max(1, num_nodes()));
+  const int first = problem.first_free_node;
+  const int num_constraints = static_cast<int>(constraints_.size());
+  for (int k = 0; k < num_constraints; ++k) {
+    if (std::max(constraints_[k].from, constraints_[k].to) >= first) {
+      problem.constraints.push_back(k);
+    }
+  }
+  // Variables: (x, y, theta) of the free nodes, then (phi, c) of each free line. Over the
+  // whole graph every line is free; in a window, the lines a free node sees.
+  const int num_observations = static_cast<int>(line_observations_.size());
+  std::vector<char> line_free(lines_.size(), first == 1 ? 1 : 0);
+  for (const LineObservation& o : line_observations_) {
+    if (o.node >= first) line_free[o.line] = 1;
+  }
+  problem.size = 3 * (num_nodes() - first);
+  problem.line_variables.assign(lines_.size(), -1);
+  for (int k = 0; k < num_lines(); ++k) {
+    if (!line_free[k]) continue;
+    problem.line_variables[k] = problem.size;
+    problem.size += 2;
+  }
+  for (int k = 0; k < num_observations; ++k) {
+    if (line_free[line_observations_[k].line]) problem.observations.push_back(k);
+  }
+  return problem;
+}
+
+double PoseGraph::Cost(const OptimizationProblem& problem) const {
+  const double k2 = options_.robust_scale * options_.robust_scale;
   double cost = 0.0;
-  for (const PoseConstraint& c : constraints_) {
+  for (const int k : problem.constraints) {
+    const PoseConstraint& c = constraints_[k];
     const Eigen::Vector3d e = Linearise(poses_[c.from], poses_[c.to], c.relative).error;
     const double squared = std::max(0.0, e.dot(c.information * e));
-    const double k2 = options_.robust_scale * options_.robust_scale;
     cost += c.robust ? 0.5 * k2 * std::log1p(squared / k2) : 0.5 * squared;
   }
-  const double k2 = options_.robust_scale * options_.robust_scale;
-  for (const LineObservation& o : line_observations_) {
+  for (const int k : problem.observations) {
+    const LineObservation& o = line_observations_[k];
     const Eigen::Vector2d e = LineariseLine(poses_[o.node], lines_[o.line], o).error;
     cost += 0.5 * k2 * std::log1p(std::max(0.0, e.dot(o.information * e)) / k2);
   }
   return cost;
 }
 
-PoseGraphSummary PoseGraph::Optimize() {
+PoseGraphSummary PoseGraph::Optimize(int first_free_node) {
+  const OptimizationProblem problem = Problem(first_free_node);
   PoseGraphSummary summary;
-  summary.initial_cost = summary.final_cost = Cost();
-  const int n = num_nodes() - 1;  // node 0 is fixed and has no variables
-  if (n <= 0 || (constraints_.empty() && line_observations_.empty())) return summary;
-  // Variables: (x, y, theta) of nodes 1.., then (phi, c) of each line.
-  const int line_base = 3 * n;
-  const int size = line_base + 2 * num_lines();
+  summary.initial_cost = summary.final_cost = Cost(problem);
+  if (problem.size == 0 || (problem.constraints.empty() && problem.observations.empty())) {
+    return summary;
+  }
+  const int size = problem.size;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   std::vector<Eigen::Triplet<double>> triplets;
   for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
     triplets.clear();
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(size);
-    AddConstraintTerms(constraints_, poses_, options_.robust_scale, &gradient, &triplets);
-    AddLineObservationTerms(line_observations_, poses_, lines_, line_base, options_.robust_scale,
+    AddConstraintTerms(constraints_, poses_, problem, options_.robust_scale, &gradient, &triplets);
+    AddLineObservationTerms(line_observations_, poses_, lines_, problem, options_.robust_scale,
                             &gradient, &triplets);
     // A tiny damping keeps a node that no constraint reaches solvable.
     for (int i = 0; i < size; ++i) triplets.emplace_back(i, i, 1e-9);
@@ -233,13 +276,13 @@ PoseGraphSummary PoseGraph::Optimize() {
     if (solver.info() != Eigen::Success) break;
     const Eigen::VectorXd step = solver.solve(-gradient);
     if (!step.allFinite()) break;
-    const auto [max_translation, max_angle] = ApplyStep(step, line_base, &poses_, &lines_);
+    const auto [max_translation, max_angle] = ApplyStep(step, problem, &poses_, &lines_);
     summary.iterations = iteration + 1;
     if (max_translation < options_.min_translation_step && max_angle < options_.min_angle_step) {
       break;
     }
   }
-  summary.final_cost = Cost();
+  summary.final_cost = Cost(problem);
   return summary;
 }
 

@@ -52,8 +52,20 @@ struct LineObservation {
 
 struct PoseGraphSummary {
   int iterations = 0;
-  double initial_cost = 0.0;  // 0.5 * sum of (robustified) squared whitened residuals
+  // 0.5 * sum of (robustified) squared whitened residuals, over the terms optimised: those
+  // that reach a free node or line.
+  double initial_cost = 0.0;
   double final_cost = 0.0;
+};
+
+// What one Optimize() moves: the nodes from first_free_node on, and the lines they see (every
+// line when all nodes but node 0 are free); the rest is held where it is.
+struct OptimizationProblem {
+  int first_free_node = 1;
+  std::vector<int> line_variables;  // per line: its first variable, or -1 when held
+  std::vector<int> constraints;     // indices of the constraints that reach a free node
+  std::vector<int> observations;    // indices of the observations of free lines
+  int size = 0;                     // variables
 };
 
 // A 2-D pose graph solved by Gauss-Newton with a sparse Cholesky factorisation
@@ -81,10 +93,14 @@ class PoseGraph {
   // The weight the robust loss gives a constraint at the current poses (1 when not robust).
   double RobustWeight(const PoseConstraint& constraint) const;
 
-  PoseGraphSummary Optimize();
+  // Optimises nodes first_free_node.. (at least 1: node 0 is the map frame) and the lines
+  // they see; older nodes are held fixed, their constraints to free nodes kept as terms with
+  // one fixed end. The default optimises the whole graph.
+  PoseGraphSummary Optimize(int first_free_node = 1);
 
  private:
-  double Cost() const;
+  OptimizationProblem Problem(int first_free_node) const;
+  double Cost(const OptimizationProblem& problem) const;
 
   PoseGraphOptions options_;
   std::vector<Rigid2> poses_;

@@ -184,6 +184,8 @@ void ReadBackEnd(Section* s, SlamOptions* o) {
   s->OptionalCount("rebuild_min_node_interval", &o->rebuild_min_node_interval, 0);
   s->OptionalNonNegative("rebuild_urgent_translation", &o->rebuild_urgent_translation, "m");
   s->OptionalNonNegative("rebuild_urgent_angle", &o->rebuild_urgent_angle, "rad");
+  s->OptionalCount("optimization_window_nodes", &o->optimization_window_nodes, 0);
+  s->OptionalCount("full_optimization_interval", &o->full_optimization_interval, 1);
 }
 
 // A shorthand and the full key it stands for set the same option: one of them only.

@@ -86,6 +86,11 @@ SlamProcessor::SlamProcessor(const SlamOptions& options)
     throw std::invalid_argument(
         "SlamOptions: calibration priors must be > 0 and calibration_max_scale >= 1");
   }
+  if (options.optimization_window_nodes < 0 || options.full_optimization_interval < 1) {
+    throw std::invalid_argument(
+        "SlamOptions: optimization_window_nodes must be >= 0 and full_optimization_interval "
+        ">= 1");
+  }
   hits_robot_.reserve(1024);
   no_return_robot_.reserve(1024);
   hits_map_.reserve(1024);
@@ -251,26 +256,54 @@ void SlamProcessor::AddNode(const Rigid2& pose) {
   sequential.information =
       Eigen::Vector3d(1.0 / (t * t), 1.0 / (t * t), 1.0 / (a * a)).asDiagonal();
   graph_.AddConstraint(sequential);
-  const bool lines = ObserveLines(node);
-  const bool local = options_.local_constraints.enabled && AddLocalConstraints(node);
+  // The oldest node that a new term ties this one to, directly or through a wall.
+  int oldest_tied = node;
+  const bool lines =
+      ObserveLines(node, options_.optimization_window_nodes > 0 ? &oldest_tied : nullptr);
+  const int oldest_local = options_.local_constraints.enabled ? AddLocalConstraints(node) : node;
+  const bool local = oldest_local < node;
+  oldest_tied = std::min(oldest_tied, oldest_local);
   const bool closed = node % options_.loop_closure.every_n_nodes == 0 && TryLoopClosure(node);
-  if (local || closed || lines) OptimizeAndRebuild();
+  const int first_free = FirstFreeNode(closed, oldest_tied);
+  // A whole-graph optimisation is due even without a new term: the windows before it left
+  // the older nodes where they were.
+  const bool whole_due = options_.optimization_window_nodes > 0 && first_free == 1;
+  if (local || closed || lines || whole_due) OptimizeAndRebuild(first_free);
 }
 
-bool SlamProcessor::ObserveLines(int node) {
+int SlamProcessor::FirstFreeNode(bool closed, int oldest_tied) const {
+  const int window = options_.optimization_window_nodes;
+  const int newest = graph_.num_nodes() - 1;
+  if (window <= 0 || closed || newest % options_.full_optimization_interval == 0) return 1;
+  const int first = std::max(1, newest - window + 1);
+  // A new term to a held node is a loop closure in effect: the window would absorb all of it.
+  return oldest_tied < first ? 1 : first;
+}
+
+bool SlamProcessor::ObserveLines(int node, int* oldest_observer) {
   if (!options_.line_landmarks.enabled || !options_.line_smoother.enabled) return false;
+  const size_t first_new = graph_.line_observations().size();
   const int continued = line_landmarks_.Observe(node, line_smoother_.segments(), &graph_);
+  if (oldest_observer) {
+    const std::vector<LineObservation>& observations = graph_.line_observations();
+    std::vector<char> seen(graph_.num_lines(), 0);
+    for (size_t k = first_new; k < observations.size(); ++k) seen[observations[k].line] = 1;
+    for (size_t k = 0; k < first_new; ++k) {
+      if (seen[observations[k].line])
+        *oldest_observer = std::min(*oldest_observer, observations[k].node);
+    }
+  }
   counters_.line_observations = static_cast<int64_t>(graph_.line_observations().size());
   counters_.lines = graph_.num_lines();
   return continued > 0;
 }
 
-bool SlamProcessor::AddLocalConstraints(int node) {
+int SlamProcessor::AddLocalConstraints(int node) {
   const LocalConstraintOptions& o = options_.local_constraints;
   const Rigid2& at = graph_.pose(node);
   const std::vector<int> candidates =
       NodesNear(at.translation(), o.search_radius, node - o.min_node_gap);
-  if (candidates.empty() || o.max_per_node <= 0) return false;
+  if (candidates.empty() || o.max_per_node <= 0) return node;
   // Spread over the candidates' ages: the oldest ties the node closest to the map origin.
   std::vector<int> chosen;
   const int count = static_cast<int>(candidates.size());
@@ -282,7 +315,7 @@ bool SlamProcessor::AddLocalConstraints(int node) {
       if (chosen.empty() || chosen.back() != candidates[index]) chosen.push_back(candidates[index]);
     }
   }
-  bool added = false;
+  int oldest = node;
   for (const int other : chosen) {
     ++counters_.local_matches;
     const Rigid2 initial = graph_.pose(other).inverse() * at;
@@ -301,9 +334,9 @@ bool SlamProcessor::AddLocalConstraints(int node) {
     if (!constraint.information.allFinite()) continue;
     graph_.AddConstraint(constraint);
     ++counters_.local_constraints;
-    added = true;
+    oldest = std::min(oldest, other);
   }
-  return added;
+  return oldest;
 }
 
 bool SlamProcessor::TryLoopClosure(int node) {
@@ -343,8 +376,8 @@ bool SlamProcessor::TryLoopClosure(int node) {
   return true;
 }
 
-void SlamProcessor::OptimizeAndRebuild() {
-  graph_.Optimize();
+void SlamProcessor::OptimizeAndRebuild(int first_free_node) {
+  graph_.Optimize(first_free_node);
   // Against the poses the map was built with, so that small moves cannot add up unseen.
   bool moved = false, urgent = false;
   for (size_t i = 0; i < map_node_poses_.size() && !urgent; ++i) {

@@ -140,6 +140,14 @@ struct SlamOptions {
   int rebuild_min_node_interval = 10;
   double rebuild_urgent_translation = 0.05;  // m
   double rebuild_urgent_angle = 0.01;        // rad
+  // With optimization_window_nodes > 0, a node whose new constraints and walls tie it only
+  // to the newest optimization_window_nodes nodes optimises just those (and the walls they
+  // see), older ones held where they are; the whole graph is optimised after a loop closure,
+  // a tie to an older node, and at every node whose index is a multiple of
+  // full_optimization_interval. Off by default: with 40 and 20 it halved the pose graph's
+  // cost but cost accuracy on intel_lab and the Intel log (docs/decisions.md).
+  int optimization_window_nodes = 0;
+  int full_optimization_interval = 10;
 };
 
 enum class ScanOutcome {
@@ -196,12 +204,13 @@ class SlamProcessor {
                    MultiResolutionMap* map);
   void AddNode(const Rigid2& pose);
   // The current scan's wall pieces as observations of node `node`; returns true when one
-  // continued an existing wall.
-  bool ObserveLines(int node);
+  // continued an existing wall. Lowers *oldest_observer to the oldest node that saw one of
+  // those walls before.
+  bool ObserveLines(int node, int* oldest_observer = nullptr);
   // Returns true when a closure was added.
   bool TryLoopClosure(int node);
-  // Returns true when at least one local constraint was added.
-  bool AddLocalConstraints(int node);
+  // Returns the oldest node a new local constraint ties `node` to; `node` when none.
+  int AddLocalConstraints(int node);
   // Nodes 0..newest whose optimised poses lie within radius of `at`, in index order.
   std::vector<int> NodesNear(const Eigen::Vector2d& at, double radius, int newest) const;
   // The newest node's optimised pose against where the map has it (identity without nodes):
@@ -209,8 +218,12 @@ class SlamProcessor {
   Rigid2 NewestNodeCorrection() const;
   // AddScan without publishing: updates pose_ (and the map and graph).
   ScanOutcome ProcessScan(const LaserScan& scan);
-  // Optimises the graph; when nodes moved, rebuilds the map and moves the current pose.
-  void OptimizeAndRebuild();
+  // The first node the next optimisation frees: 1 (the whole graph) or the window's first.
+  // oldest_tied: the oldest node the newest one gained a constraint or a wall with.
+  int FirstFreeNode(bool closed, int oldest_tied) const;
+  // Optimises the graph from first_free_node on; when nodes moved, rebuilds the map and
+  // moves the current pose.
+  void OptimizeAndRebuild(int first_free_node);
 
   // sum(matched * odometry) / sum(odometry^2), clamped.
   struct ScaleEstimate {

@@ -419,6 +419,8 @@ int Main(int argc, char** argv) {
   app.add_option("--local-normal-radius", options.local_constraints.matcher.normal_radius, "m");
   app.add_option("--local-thickness", options.local_constraints.matcher.line_thickness_noise, "");
   app.add_option("--rebuild-interval", options.rebuild_min_node_interval, "nodes");
+  app.add_option("--window-nodes", options.optimization_window_nodes, "0: whole graph");
+  app.add_option("--full-interval", options.full_optimization_interval, "nodes");
   app.add_option("--robust-scale", options.pose_graph.robust_scale, "Cauchy");
   app.add_option("--graph-iterations", options.pose_graph.max_iterations, "per optimisation");
   app.add_option("--graph-min-step-m", options.pose_graph.min_translation_step, "m");

@@ -165,6 +165,59 @@ LineObservation Observation(int node, int line, const Rigid2& pose, double phi, 
   return o;
 }
 
+TEST_CASE("pose graph: a window optimisation moves only its nodes, pulled by held ones",
+          "[slam][pose_graph]") {
+  const std::vector<Rigid2> truth = Circle();
+  // Trusted: the drift is far beyond what the robust loss would let the loop pull.
+  PoseConstraint loop = Loop(truth, 0, 23, Rigid2());
+  loop.robust = false;
+  PoseGraph graph = NoisyChain(truth, 3);
+  graph.AddConstraint(loop);
+  const std::vector<Rigid2> before = graph.poses();
+  const double drift = (before[23].translation() - truth[23].translation()).norm();
+  const PoseGraphSummary summary = graph.Optimize(16);
+  CHECK(summary.iterations > 0);
+  CHECK(summary.final_cost < summary.initial_cost);
+  for (int i = 0; i < 16; ++i) {
+    CHECK(graph.pose(i).translation() == before[i].translation());
+    CHECK(graph.pose(i).angle() == before[i].angle());
+  }
+  // Node 0 holds the loop's other end: the window's end comes back to the truth.
+  CHECK((graph.pose(23).translation() - truth[23].translation()).norm() < 0.25 * drift);
+  // The whole graph then spreads the loop's correction over every node.
+  PoseGraph whole = NoisyChain(truth, 3);
+  whole.AddConstraint(loop);
+  whole.Optimize();
+  PoseGraph windowed_then_whole = graph;
+  windowed_then_whole.Optimize(1);
+  for (int i = 0; i < whole.num_nodes(); ++i) {
+    CHECK((windowed_then_whole.pose(i).translation() - whole.pose(i).translation()).norm() < 1e-3);
+  }
+}
+
+TEST_CASE("pose graph: a window frees the lines its nodes see, and only those",
+          "[slam][pose_graph]") {
+  const std::vector<Rigid2> truth = {Rigid2(), Rigid2(1.0, 0.0, 0.0), Rigid2(2.0, 0.0, 0.0),
+                                     Rigid2(3.0, 0.0, 0.0)};
+  PoseGraph graph = NoisyChain(truth, 5);
+  // Line 0 is seen by nodes 0 and 1 only, line 1 by nodes 1 and 3; both start a bit off.
+  const int held = graph.AddLine({M_PI / 2.0 + 0.01, 2.05});
+  const int seen = graph.AddLine({-M_PI / 2.0 - 0.01, 1.05});
+  graph.AddLineObservation(Observation(0, held, truth[0], M_PI / 2.0, 2.0));
+  graph.AddLineObservation(Observation(1, held, truth[1], M_PI / 2.0, 2.0));
+  graph.AddLineObservation(Observation(1, seen, truth[1], -M_PI / 2.0, 1.0));
+  graph.AddLineObservation(Observation(3, seen, truth[3], -M_PI / 2.0, 1.0));
+  graph.Optimize(2);
+  CHECK(graph.line(held).phi == M_PI / 2.0 + 0.01);
+  CHECK(graph.line(held).c == 2.05);
+  CHECK(graph.line(seen).c != 1.05);
+  CHECK(graph.pose(1).translation() == NoisyChain(truth, 5).pose(1).translation());
+  // Every node held: nothing moves.
+  const std::vector<Rigid2> before = graph.poses();
+  CHECK(graph.Optimize(graph.num_nodes()).iterations == 0);
+  CHECK(graph.pose(3).translation() == before[3].translation());
+}
+
 TEST_CASE("line observations pin down the poses of nodes that see the same walls",
           "[slam][pose_graph]") {
   const std::vector<Rigid2> truth = {Rigid2(), Rigid2(1.0, 0.5, 0.1), Rigid2(-0.5, 1.0, -0.2)};

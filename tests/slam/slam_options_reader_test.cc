@@ -30,6 +30,8 @@ TEST_CASE("slam options: an empty section gives the defaults") {
         defaults.local_constraints.matcher.fit_returns_to_lines);
   CHECK(read.pose_graph.max_iterations == defaults.pose_graph.max_iterations);
   CHECK(read.rebuild_urgent_angle == defaults.rebuild_urgent_angle);
+  CHECK(read.optimization_window_nodes == defaults.optimization_window_nodes);
+  CHECK(read.full_optimization_interval == defaults.full_optimization_interval);
 }
 
 TEST_CASE("slam options: nested structs are nested mappings") {
@@ -38,7 +40,8 @@ TEST_CASE("slam options: nested structs are nested mappings") {
       " loop_closure: {min_node_gap: 30, search_radius: 3.5}, pose_graph: {robust_scale: 3},"
       " local_constraints: {max_per_node: 2, matcher: {min_overlap: 0.5}},"
       " line_landmarks: {min_points: 20}, line_smoother: {end_guard: 3},"
-      " max_insert_range: 8, rebuild_min_node_interval: 4, calibrate_odometry: false}");
+      " max_insert_range: 8, rebuild_min_node_interval: 4, calibrate_odometry: false,"
+      " optimization_window_nodes: 0, full_optimization_interval: 7}");
   CHECK(o.map.num_levels == 4);
   CHECK(o.map.log_odds.hit_probability == 0.8);
   CHECK(o.matcher.finest_iterations == 7);
@@ -53,6 +56,8 @@ TEST_CASE("slam options: nested structs are nested mappings") {
   CHECK(o.max_insert_range == 8.0);
   CHECK(o.rebuild_min_node_interval == 4);
   CHECK_FALSE(o.calibrate_odometry);
+  CHECK(o.optimization_window_nodes == 0);
+  CHECK(o.full_optimization_interval == 7);
 }
 
 TEST_CASE("slam options: the first format's shorthands still work") {
@@ -84,6 +89,8 @@ TEST_CASE("slam options: typos, wrong types and refused values name the file and
   names("{min_valid_returns: many}", "slam.min_valid_returns");
   names("{resolution: 0.1, map: {resolution: 0.1}}", "slam.resolution");
   names("{update_angle: 0.1, map_update_angle: 0.1}", "slam.update_angle");
+  names("{full_optimization_interval: 0}", "slam.full_optimization_interval");
+  names("{optimization_window_nodes: -1}", "slam.optimization_window_nodes");
 }
 
 TEST_CASE("slam options: a key the caller read first is not a typo") {

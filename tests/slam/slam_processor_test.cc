@@ -365,6 +365,26 @@ TEST_CASE("wall landmarks: each wall is one line, seen by many nodes, on the tru
   CHECK(without.pose_graph().line_observations().empty());
 }
 
+TEST_CASE("a node tied to one older than the window optimises the whole graph",
+          "[slam][processor][loop_closure]") {
+  // Two small rooms: every node's local constraints and walls reach nodes of the first
+  // minutes, so no optimisation may stop at the window, and the run is the whole graph's.
+  const SegmentWorld world = testing::MakeTwoRooms();
+  SlamOptions options = LoopClosingOptions();
+  SlamProcessor whole(options);
+  const RunResult whole_result = Run(world, TwoLaps(), &whole, 0.05, 1);
+  options.optimization_window_nodes = 8;
+  options.full_optimization_interval = 1000;
+  SlamProcessor windowed(options);
+  const RunResult windowed_result = Run(world, TwoLaps(), &windowed, 0.05, 1);
+  REQUIRE(windowed.pose_graph().num_nodes() == whole.pose_graph().num_nodes());
+  for (int i = 0; i < whole.pose_graph().num_nodes(); ++i) {
+    CHECK(windowed.pose_graph().pose(i).translation() == whole.pose_graph().pose(i).translation());
+  }
+  CHECK(windowed_result.max_error == whole_result.max_error);
+  CHECK(windowed.counters().map_rebuilds == whole.counters().map_rebuilds);
+}
+
 TEST_CASE("loop closure is deterministic: the same input gives the same poses and map",
           "[slam][processor][loop_closure]") {
   const SegmentWorld world = testing::MakeTwoRooms();
