@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -545,6 +546,11 @@ void RunSupervisor::OnTick(double t) {
                     << ")\n";
           monitor_->AnnounceFault("process_killed", a.process, a.detail);
           if (Expected(a.process)) monitor_->AnnounceGone(a.process);
+          // The policy's answer to a kill comes at its tick, not when the supervisor next
+          // looks, so that the process misses the same simulated time on every run.
+          if (schedule_.ShouldRestartNow(a.process, 128 + SIGKILL)) {
+            Restart(a.process, "launcher.restart: on-failure after exit code 137");
+          }
         }
         break;
       case FaultSchedule::Action::Kind::kRestart:
@@ -579,8 +585,10 @@ void RunSupervisor::HandleEnded(const std::string& name, int code, RunOutcome* o
   }
   std::lock_guard<std::mutex> lock(mutex_);
   std::cerr << "mrslam run: " << name << " exited with code " << code << "\n";
-  if (Expected(name)) monitor_->AnnounceGone(name);
   outcome->ended_early.push_back({{"process", name}, {"exit_code", code}});
+  // Killed by an event and already restarted at its tick.
+  if (live_group_ != nullptr && live_group_->Running(name)) return;
+  if (Expected(name)) monitor_->AnnounceGone(name);
   if (schedule_.ShouldRestartNow(name, code)) {
     Restart(name, "launcher.restart: on-failure after exit code " + std::to_string(code));
   }
