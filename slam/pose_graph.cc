@@ -66,12 +66,61 @@ int NodeVariable(const OptimizationProblem& problem, int node) {
   return node >= problem.first_free_node ? 3 * (node - problem.first_free_node) : -1;
 }
 
+// The Hessian is symmetric and SimplicialLDLT reads its lower triangle only: blocks are
+// added there, into the pattern HessianPattern made.
+template <int Rows, int Cols>
+void AddLowerBlock(int row, int col, const Eigen::Matrix<double, Rows, Cols>& block,
+                   Eigen::SparseMatrix<double>* hessian) {
+  for (int c = 0; c < Cols; ++c) {
+    for (int r = 0; r < Rows; ++r) {
+      if (row + r >= col + c) hessian->coeffRef(row + r, col + c) += block(r, c);
+    }
+  }
+}
+
+void AddLowerPattern(int row, int col, int rows, int cols,
+                     std::vector<Eigen::Triplet<double>>* entries) {
+  for (int c = 0; c < cols; ++c) {
+    for (int r = 0; r < rows; ++r) {
+      if (row + r >= col + c) entries->emplace_back(row + r, col + c, 0.0);
+    }
+  }
+}
+
+// The lower triangle's entries that the problem's terms reach, and the diagonal: the same
+// for every iteration of one optimisation.
+Eigen::SparseMatrix<double> HessianPattern(const std::vector<PoseConstraint>& constraints,
+                                           const std::vector<LineObservation>& observations,
+                                           const OptimizationProblem& problem) {
+  std::vector<Eigen::Triplet<double>> entries;
+  for (const int k : problem.constraints) {
+    const int a = NodeVariable(problem, constraints[k].from);
+    const int b = NodeVariable(problem, constraints[k].to);
+    if (a >= 0) AddLowerPattern(a, a, 3, 3, &entries);
+    if (b >= 0) AddLowerPattern(b, b, 3, 3, &entries);
+    if (a >= 0 && b >= 0) AddLowerPattern(std::max(a, b), std::min(a, b), 3, 3, &entries);
+  }
+  for (const int k : problem.observations) {
+    const int line = problem.line_variables[observations[k].line];
+    const int pose = NodeVariable(problem, observations[k].node);
+    AddLowerPattern(line, line, 2, 2, &entries);
+    if (pose < 0) continue;
+    AddLowerPattern(pose, pose, 3, 3, &entries);
+    AddLowerPattern(line, pose, 2, 3, &entries);  // lines' variables follow the nodes'
+  }
+  for (int i = 0; i < problem.size; ++i) entries.emplace_back(i, i, 0.0);
+  Eigen::SparseMatrix<double> hessian(problem.size, problem.size);
+  hessian.setFromTriplets(entries.begin(), entries.end());
+  hessian.makeCompressed();
+  return hessian;
+}
+
 // Adds the Gauss-Newton terms of the problem's pose constraints to the gradient and the
-// Hessian's triplets.
+// Hessian.
 void AddConstraintTerms(const std::vector<PoseConstraint>& constraints,
                         const std::vector<Rigid2>& poses, const OptimizationProblem& problem,
                         double robust_scale, Eigen::VectorXd* gradient,
-                        std::vector<Eigen::Triplet<double>>* triplets) {
+                        Eigen::SparseMatrix<double>* hessian) {
   for (const int k : problem.constraints) {
     const PoseConstraint& c = constraints[k];
     const Linearisation l = Linearise(poses[c.from], poses[c.to], c.relative);
@@ -86,13 +135,9 @@ void AddConstraintTerms(const std::vector<PoseConstraint>& constraints,
       if (index[a] < 0) continue;
       gradient->segment<3>(index[a]) += jacobian[a]->transpose() * information * l.error;
       for (int b = 0; b < 2; ++b) {
-        if (index[b] < 0) continue;
+        if (index[b] < 0 || index[b] > index[a]) continue;  // upper triangle
         const Eigen::Matrix3d block = jacobian[a]->transpose() * information * *jacobian[b];
-        for (int r = 0; r < 3; ++r) {
-          for (int col = 0; col < 3; ++col) {
-            triplets->emplace_back(index[a] + r, index[b] + col, block(r, col));
-          }
-        }
+        AddLowerBlock(index[a], index[b], block, hessian);
       }
     }
   }
@@ -102,8 +147,7 @@ void AddConstraintTerms(const std::vector<PoseConstraint>& constraints,
 void AddLineObservationTerms(const std::vector<LineObservation>& observations,
                              const std::vector<Rigid2>& poses, const std::vector<GraphLine>& lines,
                              const OptimizationProblem& problem, double robust_scale,
-                             Eigen::VectorXd* gradient,
-                             std::vector<Eigen::Triplet<double>>* triplets) {
+                             Eigen::VectorXd* gradient, Eigen::SparseMatrix<double>* hessian) {
   for (const int k : problem.observations) {
     const LineObservation& o = observations[k];
     const LineLinearisation l = LineariseLine(poses[o.node], lines[o.line], o);
@@ -116,24 +160,13 @@ void AddLineObservationTerms(const std::vector<LineObservation>& observations,
     const Eigen::Matrix2d line_t_information = l.d_line.transpose() * information;
     gradient->segment<2>(line_index) += line_t_information * l.error;
     const Eigen::Matrix2d line_line = line_t_information * l.d_line;
-    for (int r = 0; r < 2; ++r) {
-      for (int col = 0; col < 2; ++col) {
-        triplets->emplace_back(line_index + r, line_index + col, line_line(r, col));
-      }
-    }
+    AddLowerBlock(line_index, line_index, line_line, hessian);
     if (pose_index < 0) continue;
     gradient->segment<3>(pose_index) += pose_t_information * l.error;
     const Eigen::Matrix3d pose_pose = pose_t_information * l.d_pose;
-    const Eigen::Matrix<double, 3, 2> pose_line = pose_t_information * l.d_line;
-    for (int r = 0; r < 3; ++r) {
-      for (int col = 0; col < 3; ++col) {
-        triplets->emplace_back(pose_index + r, pose_index + col, pose_pose(r, col));
-      }
-      for (int col = 0; col < 2; ++col) {
-        triplets->emplace_back(pose_index + r, line_index + col, pose_line(r, col));
-        triplets->emplace_back(line_index + col, pose_index + r, pose_line(r, col));
-      }
-    }
+    const Eigen::Matrix<double, 2, 3> line_pose = (pose_t_information * l.d_line).transpose();
+    AddLowerBlock(pose_index, pose_index, pose_pose, hessian);
+    AddLowerBlock(line_index, pose_index, line_pose, hessian);
   }
 }
 
@@ -260,17 +293,15 @@ PoseGraphSummary PoseGraph::Optimize(int first_free_node) {
   }
   const int size = problem.size;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::SparseMatrix<double> hessian = HessianPattern(constraints_, line_observations_, problem);
   for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
-    triplets.clear();
+    std::fill_n(hessian.valuePtr(), hessian.nonZeros(), 0.0);
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(size);
-    AddConstraintTerms(constraints_, poses_, problem, options_.robust_scale, &gradient, &triplets);
+    AddConstraintTerms(constraints_, poses_, problem, options_.robust_scale, &gradient, &hessian);
     AddLineObservationTerms(line_observations_, poses_, lines_, problem, options_.robust_scale,
-                            &gradient, &triplets);
+                            &gradient, &hessian);
     // A tiny damping keeps a node that no constraint reaches solvable.
-    for (int i = 0; i < size; ++i) triplets.emplace_back(i, i, 1e-9);
-    Eigen::SparseMatrix<double> hessian(size, size);
-    hessian.setFromTriplets(triplets.begin(), triplets.end());
+    for (int i = 0; i < size; ++i) hessian.coeffRef(i, i) += 1e-9;
     if (iteration == 0) solver.analyzePattern(hessian);
     solver.factorize(hessian);
     if (solver.info() != Eigen::Success) break;
