@@ -13,6 +13,7 @@
 #include <iterator>
 #include <ostream>
 #include <stdexcept>
+#include <system_error>
 
 #include "common/errors.h"
 
@@ -82,6 +83,16 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes) {
   if (!synced || !closed || std::rename(temporary.c_str(), path.c_str()) != 0) {
     throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   }
+}
+
+std::string PathInStateFolder(const std::string& directory, const std::string& name) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) {
+    throw std::runtime_error("cannot create the state folder " + directory + ": " +
+                             error.message());
+  }
+  return (std::filesystem::path(directory) / name).string();
 }
 
 std::optional<std::string> ReadFileIfExists(const std::string& path) {

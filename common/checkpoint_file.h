@@ -31,6 +31,10 @@ nlohmann::json DecodeCheckpoint(const std::string& bytes, const std::string& mag
 // naming the path when it cannot.
 void WriteFileAtomically(const std::string& path, const std::string& bytes);
 
+// DIR/name, after creating DIR when it is missing; throws std::runtime_error naming DIR when
+// it cannot be created.
+std::string PathInStateFolder(const std::string& directory, const std::string& name);
+
 // The bytes of the file at `path`; nullopt when there is none. Throws InputError when it
 // exists but cannot be read.
 std::optional<std::string> ReadFileIfExists(const std::string& path);

@@ -1,10 +1,9 @@
 #include "merge/merger_state_file.h"
 
-#include <filesystem>
 #include <ostream>
 #include <stdexcept>
-#include <system_error>
 
+#include "common/checkpoint_file.h"
 #include "common/errors.h"
 
 namespace mrslam {
@@ -13,13 +12,7 @@ namespace merge {
 MergerStateFile::MergerStateFile(const std::string& directory, int64_t min_interval_us)
     : min_interval_us_(min_interval_us) {
   if (directory.empty()) return;
-  std::error_code error;
-  std::filesystem::create_directories(directory, error);
-  if (error) {
-    throw std::runtime_error("cannot create the state folder " + directory + ": " +
-                             error.message());
-  }
-  path_ = (std::filesystem::path(directory) / "merge.ckpt").string();
+  path_ = PathInStateFolder(directory, "merge.ckpt");
 }
 
 int MergerStateFile::RestoreInto(OnlineMerger* merger, std::ostream& log) const {

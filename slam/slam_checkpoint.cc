@@ -5,11 +5,9 @@
 
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <stdexcept>
-#include <system_error>
 #include <utility>
 
 #include "common/checkpoint_file.h"
@@ -290,15 +288,8 @@ SlamStateFile::SlamStateFile(const std::string& directory, const std::string& ro
                              int64_t min_interval_us)
     : min_interval_us_(min_interval_us) {
   if (directory.empty()) return;
-  std::error_code error;
-  std::filesystem::create_directories(directory, error);
-  if (error) {
-    throw std::runtime_error("cannot create the state folder " + directory + ": " +
-                             error.message());
-  }
-  const std::filesystem::path base = std::filesystem::path(directory) / ("slam_" + robot);
-  header_path_ = base.string() + ".ckpt";
-  log_path_ = base.string() + ".nodes";
+  header_path_ = PathInStateFolder(directory, "slam_" + robot + ".ckpt");
+  log_path_ = PathInStateFolder(directory, "slam_" + robot + ".nodes");
 }
 
 bool SlamStateFile::RestoreInto(SlamProcessor* slam, std::ostream& log) {
