@@ -366,7 +366,8 @@ TEST_CASE("a restarted decider adopts the targets robots follow and sends them n
   hasty.ReportPose("Luna", Rigid2(5.5, 0.5, 0.0), start);
   hasty.ReportStatus("Jade", Following(kHeldId, east_door, 5.5), start);
   hasty.ReportStatus("Luna", reached, start);
-  const TargetCommand* jade = CommandFor(hasty.Decide(start, {group}), "Jade");
+  const RoundResult round = hasty.Decide(start, {group});
+  const TargetCommand* jade = CommandFor(round, "Jade");
   REQUIRE(jade);
   CHECK_FALSE(jade->cancel);
   CHECK(jade->target_id != kHeldId);
