@@ -14,11 +14,6 @@ mrslam_add_catch_test(mrslam_explore_model_tests decide
 mrslam_add_catch_test(mrslam_explore_run_tests decide NETNS
   SOURCES explore_run_test.cc
   LIBS nlohmann_json::nlohmann_json)
-foreach(process mrslam mrslam-sim mrslam-slam mrslam-merge mrslam-nav mrslam-decide)
-  if(TARGET ${process})
-    add_dependencies(mrslam_explore_run_tests ${process})
-  endif()
-endforeach()
 
 # Area reliability: decide, or a robot's nav, killed and restarted mid-run (README.md, "Faults").
 mrslam_add_catch_test(decide_restart_run_tests reliability NETNS
@@ -26,6 +21,7 @@ mrslam_add_catch_test(decide_restart_run_tests reliability NETNS
   LIBS nlohmann_json::nlohmann_json)
 foreach(process mrslam mrslam-sim mrslam-slam mrslam-merge mrslam-nav mrslam-decide)
   if(TARGET ${process})
+    add_dependencies(mrslam_explore_run_tests ${process})
     add_dependencies(decide_restart_run_tests ${process})
   endif()
 endforeach()
