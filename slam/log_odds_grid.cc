@@ -41,26 +41,29 @@ LogOddsGrid::LogOddsGrid(double resolution, const LogOddsOptions& options)
   }
 }
 
+LogOddsGrid::Window LogOddsGrid::GrownWindow(const Window& current, int x0, int y0, int x1, int y1,
+                                             int margin) {
+  if (!current.empty() && current.Contains(x0, y0) && current.Contains(x1, y1)) return current;
+  if (current.empty()) return {x0 - margin, y0 - margin, x1 + margin, y1 + margin};
+  const int grow_x = std::max(margin, (current.max_x - current.min_x + 1) / 2);
+  const int grow_y = std::max(margin, (current.max_y - current.min_y + 1) / 2);
+  Window grown = current;
+  if (x0 < current.min_x) grown.min_x = x0 - grow_x;
+  if (y0 < current.min_y) grown.min_y = y0 - grow_y;
+  if (x1 > current.max_x) grown.max_x = x1 + grow_x;
+  if (y1 > current.max_y) grown.max_y = y1 + grow_y;
+  return grown;
+}
+
 void LogOddsGrid::GrowToContain(int x0, int y0, int x1, int y1, int margin) {
-  if (width_ > 0 && Contains(x0, y0) && Contains(x1, y1)) return;
-  int new_min_x, new_min_y, new_max_x, new_max_y;  // inclusive
-  if (width_ == 0) {
-    new_min_x = x0 - margin;
-    new_min_y = y0 - margin;
-    new_max_x = x1 + margin;
-    new_max_y = y1 + margin;
-  } else {
-    const int grow_x = std::max(margin, width_ / 2);
-    const int grow_y = std::max(margin, height_ / 2);
-    const int old_max_x = min_x_ + width_ - 1;
-    const int old_max_y = min_y_ + height_ - 1;
-    new_min_x = x0 < min_x_ ? x0 - grow_x : min_x_;
-    new_min_y = y0 < min_y_ ? y0 - grow_y : min_y_;
-    new_max_x = x1 > old_max_x ? x1 + grow_x : old_max_x;
-    new_max_y = y1 > old_max_y ? y1 + grow_y : old_max_y;
+  const Window old_window = width_ > 0 ? window() : Window{};
+  const Window grown = GrownWindow(old_window, x0, y0, x1, y1, margin);
+  if (!old_window.empty() && grown.min_x == old_window.min_x && grown.min_y == old_window.min_y &&
+      grown.max_x == old_window.max_x && grown.max_y == old_window.max_y) {
+    return;
   }
-  const int new_width = new_max_x - new_min_x + 1;
-  const int new_height = new_max_y - new_min_y + 1;
+  const int new_width = grown.max_x - grown.min_x + 1;
+  const int new_height = grown.max_y - grown.min_y + 1;
   const size_t count = static_cast<size_t>(new_width) * new_height;
   std::vector<float> probability(count, table_[0]);
   std::vector<int32_t> log_odds(count, 0);
@@ -69,7 +72,7 @@ void LogOddsGrid::GrowToContain(int x0, int y0, int x1, int y1, int margin) {
   for (int row = 0; row < height_; ++row) {
     const size_t from = static_cast<size_t>(row) * width_;
     const size_t to =
-        static_cast<size_t>(row + min_y_ - new_min_y) * new_width + (min_x_ - new_min_x);
+        static_cast<size_t>(row + min_y_ - grown.min_y) * new_width + (min_x_ - grown.min_x);
     std::copy_n(probability_.begin() + from, width_, probability.begin() + to);
     std::copy_n(log_odds_.begin() + from, width_, log_odds.begin() + to);
     if (blur_) std::copy_n(blurred_.begin() + from, width_, blurred.begin() + to);
@@ -79,10 +82,24 @@ void LogOddsGrid::GrowToContain(int x0, int y0, int x1, int y1, int margin) {
   log_odds_.swap(log_odds);
   blurred_.swap(blurred);
   stamp_.swap(stamp);
-  min_x_ = new_min_x;
-  min_y_ = new_min_y;
+  min_x_ = grown.min_x;
+  min_y_ = grown.min_y;
   width_ = new_width;
   height_ = new_height;
+}
+
+void LogOddsGrid::Reset(const Window& window) {
+  const bool empty = window.empty();
+  min_x_ = empty ? 0 : window.min_x;
+  min_y_ = empty ? 0 : window.min_y;
+  width_ = empty ? 0 : window.max_x - window.min_x + 1;
+  height_ = empty ? 0 : window.max_y - window.min_y + 1;
+  const size_t count = static_cast<size_t>(width_) * height_;
+  probability_.assign(count, table_[0]);
+  log_odds_.assign(count, 0);
+  blurred_.assign(blur_ ? count : 0, table_[0]);
+  stamp_.assign(count, 0);
+  scan_stamp_ = 0;
 }
 
 void LogOddsGrid::MarkHit(int x, int y) {

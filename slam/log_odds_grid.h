@@ -58,10 +58,25 @@ class LogOddsGrid {
     return x >= min_x_ && y >= min_y_ && x < min_x_ + width_ && y < min_y_ + height_;
   }
 
+  // A window of absolute cell indices, bounds inclusive; empty when max_x < min_x.
+  struct Window {
+    int min_x = 0, min_y = 0, max_x = -1, max_y = -1;
+    bool empty() const { return max_x < min_x; }
+    bool Contains(int x, int y) const {
+      return x >= min_x && y >= min_y && x <= max_x && y <= max_y;
+    }
+  };
+  Window window() const { return {min_x_, min_y_, min_x_ + width_ - 1, min_y_ + height_ - 1}; }
+  // The window GrowToContain leaves when `current` must hold [x0, x1] x [y0, y1]: a pure
+  // function, so that a whole rebuild can be sized before its first scan.
+  static Window GrownWindow(const Window& current, int x0, int y0, int x1, int y1, int margin);
+
   // Makes the window hold cells [x0, x1] x [y0, y1], adding `margin` cells on each side
   // that grows (and at least half the current size, so growth is amortised). Keeps every
   // cell's state.
   void GrowToContain(int x0, int y0, int x1, int y1, int margin);
+  // Forgets every cell and makes the window `window`, reusing the storage already held.
+  void Reset(const Window& window);
 
   // Starts one scan's update: within it each cell changes at most once, and a hit wins
   // over a miss (as in Hector mapping), so overlapping beams don't count twice.

@@ -33,6 +33,40 @@ void MultiResolutionMap::InsertScan(const Eigen::Vector2d& origin,
   InsertScan(origin, hits, kNoMissEnds, free_ends);
 }
 
+MultiResolutionMap::ScanBounds MultiResolutionMap::BoundsOf(
+    const Eigen::Vector2d& origin, const std::vector<Eigen::Vector2d>& hits,
+    const std::vector<Eigen::Vector2d>& free_ends) {
+  ScanBounds bounds{origin, origin};
+  for (const Eigen::Vector2d& p : hits) {
+    bounds.low = bounds.low.cwiseMin(p);
+    bounds.high = bounds.high.cwiseMax(p);
+  }
+  for (const Eigen::Vector2d& p : free_ends) {
+    bounds.low = bounds.low.cwiseMin(p);
+    bounds.high = bounds.high.cwiseMax(p);
+  }
+  return bounds;
+}
+
+int MultiResolutionMap::MarginCells(const LogOddsGrid& grid) const {
+  return std::max(8, static_cast<int>(options_.growth_margin_m * (1.0 / grid.resolution())));
+}
+
+void MultiResolutionMap::ResetFor(const std::vector<ScanBounds>& scans) {
+  for (LogOddsGrid& grid : levels_) {
+    const double inv = 1.0 / grid.resolution();
+    const int margin = MarginCells(grid);
+    LogOddsGrid::Window window;
+    for (const ScanBounds& b : scans) {
+      window =
+          LogOddsGrid::GrownWindow(window, CellIndex(b.low.x(), inv), CellIndex(b.low.y(), inv),
+                                   CellIndex(b.high.x(), inv), CellIndex(b.high.y(), inv), margin);
+    }
+    grid.Reset(window);
+  }
+  empty_ = true;
+}
+
 void MultiResolutionMap::InsertScan(const Eigen::Vector2d& origin,
                                     const std::vector<Eigen::Vector2d>& hits,
                                     const std::vector<Eigen::Vector2d>& miss_ends,
@@ -42,18 +76,12 @@ void MultiResolutionMap::InsertScan(const Eigen::Vector2d& origin,
   }
   const std::vector<Eigen::Vector2d>& miss_to = miss_ends.empty() ? hits : miss_ends;
   // One bounding box for the whole scan, so a level grows at most once per scan.
-  Eigen::Vector2d low = origin, high = origin;
-  for (const Eigen::Vector2d& p : hits) {
-    low = low.cwiseMin(p);
-    high = high.cwiseMax(p);
-  }
-  for (const Eigen::Vector2d& p : free_ends) {
-    low = low.cwiseMin(p);
-    high = high.cwiseMax(p);
-  }
+  const ScanBounds bounds = BoundsOf(origin, hits, free_ends);
+  const Eigen::Vector2d& low = bounds.low;
+  const Eigen::Vector2d& high = bounds.high;
   for (LogOddsGrid& grid : levels_) {
     const double inv = 1.0 / grid.resolution();
-    const int margin = std::max(8, static_cast<int>(options_.growth_margin_m * inv));
+    const int margin = MarginCells(grid);
     grid.GrowToContain(CellIndex(low.x(), inv), CellIndex(low.y(), inv), CellIndex(high.x(), inv),
                        CellIndex(high.y(), inv), margin);
     grid.BeginScan();

@@ -41,10 +41,25 @@ class MultiResolutionMap {
                   const std::vector<Eigen::Vector2d>& miss_ends,
                   const std::vector<Eigen::Vector2d>& free_ends);
 
+  // The map-frame box a scan's insertion must hold: its origin, hits and free-only ends.
+  struct ScanBounds {
+    Eigen::Vector2d low, high;
+  };
+  static ScanBounds BoundsOf(const Eigen::Vector2d& origin,
+                             const std::vector<Eigen::Vector2d>& hits,
+                             const std::vector<Eigen::Vector2d>& free_ends);
+  // Empties the map and sizes every level as inserting scans with these bounds, in this
+  // order, would grow it: a rebuild then allocates once, not once per growth, and its
+  // cells, windows and results are the same as when grown scan by scan.
+  void ResetFor(const std::vector<ScanBounds>& scans);
+
   // The finest level as a three-valued grid.
   OccupancyGrid ToOccupancyGrid() const { return levels_[0].ToOccupancyGrid(); }
 
  private:
+  // Room added on a side that grows, in cells of `grid`.
+  int MarginCells(const LogOddsGrid& grid) const;
+
   MultiResolutionMapOptions options_;
   std::vector<LogOddsGrid> levels_;
   bool empty_ = true;

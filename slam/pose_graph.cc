@@ -89,10 +89,13 @@ void AddLowerPattern(int row, int col, int rows, int cols,
 
 // The lower triangle's entries that the problem's terms reach, and the diagonal: the same
 // for every iteration of one optimisation.
-Eigen::SparseMatrix<double> HessianPattern(const std::vector<PoseConstraint>& constraints,
-                                           const std::vector<LineObservation>& observations,
-                                           const OptimizationProblem& problem) {
-  std::vector<Eigen::Triplet<double>> entries;
+void HessianPattern(const std::vector<PoseConstraint>& constraints,
+                    const std::vector<LineObservation>& observations,
+                    const OptimizationProblem& problem,
+                    std::vector<Eigen::Triplet<double>>* entries_buffer,
+                    Eigen::SparseMatrix<double>* hessian) {
+  std::vector<Eigen::Triplet<double>>& entries = *entries_buffer;
+  entries.clear();
   for (const int k : problem.constraints) {
     const int a = NodeVariable(problem, constraints[k].from);
     const int b = NodeVariable(problem, constraints[k].to);
@@ -109,10 +112,9 @@ Eigen::SparseMatrix<double> HessianPattern(const std::vector<PoseConstraint>& co
     AddLowerPattern(line, pose, 2, 3, &entries);  // lines' variables follow the nodes'
   }
   for (int i = 0; i < problem.size; ++i) entries.emplace_back(i, i, 0.0);
-  Eigen::SparseMatrix<double> hessian(problem.size, problem.size);
-  hessian.setFromTriplets(entries.begin(), entries.end());
-  hessian.makeCompressed();
-  return hessian;
+  hessian->resize(problem.size, problem.size);
+  hessian->setFromTriplets(entries.begin(), entries.end());
+  hessian->makeCompressed();
 }
 
 // Adds the Gauss-Newton terms of the problem's pose constraints to the gradient and the
@@ -293,7 +295,8 @@ PoseGraphSummary PoseGraph::Optimize(int first_free_node) {
   }
   const int size = problem.size;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-  Eigen::SparseMatrix<double> hessian = HessianPattern(constraints_, line_observations_, problem);
+  Eigen::SparseMatrix<double>& hessian = hessian_;
+  HessianPattern(constraints_, line_observations_, problem, &hessian_entries_, &hessian);
   for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
     std::fill_n(hessian.valuePtr(), hessian.nonZeros(), 0.0);
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(size);

@@ -2,6 +2,7 @@
 #define MRSLAM_SLAM_POSE_GRAPH_H_
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <vector>
 
 #include "common/rigid2.h"
@@ -107,6 +108,10 @@ class PoseGraph {
   std::vector<PoseConstraint> constraints_;
   std::vector<GraphLine> lines_;
   std::vector<LineObservation> line_observations_;
+  // Scratch kept between optimisations, so that each one does not allocate (and fault in)
+  // megabytes afresh.
+  std::vector<Eigen::Triplet<double>> hessian_entries_;
+  Eigen::SparseMatrix<double> hessian_;
 };
 
 }  // namespace slam

@@ -77,7 +77,8 @@ SlamProcessor::SlamProcessor(const SlamOptions& options)
                          options.calibration_max_scale},
       rotation_scale_{options.calibration_prior_rad * options.calibration_prior_rad,
                       options.calibration_prior_rad * options.calibration_prior_rad,
-                      options.calibration_max_scale} {
+                      options.calibration_max_scale},
+      loop_submap_(options.map) {
   if (options.map.num_levels < 3) {
     throw std::invalid_argument("SlamOptions: map.num_levels must be at least 3");
   }
@@ -211,6 +212,27 @@ void SlamProcessor::InsertIntoMap(Rigid2 pose) {
 void SlamProcessor::InsertBeams(const std::vector<Eigen::Vector2d>& hits,
                                 const std::vector<Eigen::Vector2d>& no_returns, const Rigid2& pose,
                                 MultiResolutionMap* map) {
+  BeamsToMapFrame(hits, no_returns, pose);
+  map->InsertScan(pose.translation(), hits_map_, miss_ends_map_, no_return_map_);
+}
+
+void SlamProcessor::RebuildFromNodes(int first, int last, const std::vector<Rigid2>& poses,
+                                     MultiResolutionMap* map) {
+  rebuild_bounds_.clear();
+  for (int i = first; i <= last; ++i) {
+    BeamsToMapFrame(node_scans_[i].hits, node_scans_[i].no_returns, poses[i]);
+    rebuild_bounds_.push_back(
+        MultiResolutionMap::BoundsOf(poses[i].translation(), hits_map_, no_return_map_));
+  }
+  map->ResetFor(rebuild_bounds_);
+  for (int i = first; i <= last; ++i) {
+    InsertBeams(node_scans_[i].hits, node_scans_[i].no_returns, poses[i], map);
+  }
+}
+
+void SlamProcessor::BeamsToMapFrame(const std::vector<Eigen::Vector2d>& hits,
+                                    const std::vector<Eigen::Vector2d>& no_returns,
+                                    const Rigid2& pose) {
   hits_map_.clear();
   miss_ends_map_.clear();
   no_return_map_.clear();
@@ -226,7 +248,6 @@ void SlamProcessor::InsertBeams(const std::vector<Eigen::Vector2d>& hits,
     miss_ends_map_.push_back(pose * (shortened * p));
   }
   for (const Eigen::Vector2d& p : no_returns) no_return_map_.push_back(pose * p);
-  map->InsertScan(pose.translation(), hits_map_, miss_ends_map_, no_return_map_);
 }
 
 void SlamProcessor::AddNode(const Rigid2& pose) {
@@ -355,13 +376,10 @@ bool SlamProcessor::TryLoopClosure(int node) {
   }
   if (closest < 0) return false;
   ++counters_.loop_searches;
-  MultiResolutionMap submap(options_.map);
   const int last = std::min(newest_candidate, closest + o.submap_half_width);
-  for (int i = std::max(0, closest - o.submap_half_width); i <= last; ++i) {
-    InsertBeams(node_scans_[i].hits, node_scans_[i].no_returns, graph_.pose(i), &submap);
-  }
+  RebuildFromNodes(std::max(0, closest - o.submap_half_width), last, graph_.poses(), &loop_submap_);
   const std::optional<LoopMatch> match =
-      loop_closer_.Match(submap, node_scans_[node].hits, graph_.pose(node));
+      loop_closer_.Match(loop_submap_, node_scans_[node].hits, graph_.pose(node));
   if (!match) return false;
   PoseConstraint loop;
   loop.from = closest;
@@ -395,10 +413,7 @@ void SlamProcessor::OptimizeAndRebuild(int first_free_node) {
   }
   ++counters_.map_rebuilds;
   last_rebuild_node_ = newest;
-  map_ = MultiResolutionMap(options_.map);
-  for (int i = 0; i < graph_.num_nodes(); ++i) {
-    InsertBeams(node_scans_[i].hits, node_scans_[i].no_returns, graph_.pose(i), &map_);
-  }
+  RebuildFromNodes(0, graph_.num_nodes() - 1, graph_.poses(), &map_);
   // The front end's frame moves with the newest node, which is where the robot is now.
   const Rigid2 correction = NewestNodeCorrection();
   pose_.pose = correction * pose_.pose;
@@ -577,10 +592,9 @@ void SlamProcessor::Restore(const SlamState& state) {
   map_node_poses_ = state.map_node_poses;
   last_rebuild_node_ = state.last_rebuild_node;
   // The map is exactly its nodes' scans inserted, in order, where the map has them.
-  map_ = MultiResolutionMap(options_.map);
+  RebuildFromNodes(0, static_cast<int>(node_scans_.size()) - 1, map_node_poses_, &map_);
   prepared_scans_.clear();
   for (size_t i = 0; i < node_scans_.size(); ++i) {
-    InsertBeams(node_scans_[i].hits, node_scans_[i].no_returns, map_node_poses_[i], &map_);
     if (options_.local_constraints.enabled) {
       prepared_scans_.push_back(scan_to_scan_.Prepare(node_scans_[i].hits));
     }

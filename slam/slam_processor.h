@@ -202,6 +202,12 @@ class SlamProcessor {
   void InsertBeams(const std::vector<Eigen::Vector2d>& hits,
                    const std::vector<Eigen::Vector2d>& no_returns, const Rigid2& pose,
                    MultiResolutionMap* map);
+  // Fills hits_map_, miss_ends_map_ and no_return_map_ from robot-frame beams seen at `pose`.
+  void BeamsToMapFrame(const std::vector<Eigen::Vector2d>& hits,
+                       const std::vector<Eigen::Vector2d>& no_returns, const Rigid2& pose);
+  // Makes `map` the scans of nodes first..last inserted in order at `poses`, sized once.
+  void RebuildFromNodes(int first, int last, const std::vector<Rigid2>& poses,
+                        MultiResolutionMap* map);
   void AddNode(const Rigid2& pose);
   // The current scan's wall pieces as observations of node `node`; returns true when one
   // continued an existing wall. Lowers *oldest_observer to the oldest node that saw one of
@@ -263,6 +269,8 @@ class SlamProcessor {
   std::vector<char> dropped_;  // per beam: part of a small foreground cluster
   std::vector<float> ranges_;  // the scan's ranges after line smoothing
   std::vector<Eigen::Vector2d> hits_map_, miss_ends_map_, no_return_map_;
+  std::vector<MultiResolutionMap::ScanBounds> rebuild_bounds_;
+  MultiResolutionMap loop_submap_;  // the loop closer's, rebuilt in place per search
   SlamCounters counters_;
 };
 

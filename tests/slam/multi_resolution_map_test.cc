@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 namespace mrslam {
 namespace slam {
@@ -64,6 +65,54 @@ TEST_CASE("the map grows to hold beams in every direction and keeps old cells", 
                         static_cast<int>(std::floor(40.0 * inv))) > 0.0);
   }
   CHECK(CountCells(map.ToOccupancyGrid()).occupied == 3);
+}
+
+TEST_CASE("a map sized for its scans first is the map grown scan by scan", "[slam][map]") {
+  MultiResolutionMapOptions options;
+  options.growth_margin_m = 0.5;
+  struct Scan {
+    Eigen::Vector2d origin;
+    std::vector<Eigen::Vector2d> hits, free_ends;
+  };
+  const std::vector<Scan> scans = {{{0.0, 0.0}, {{1.0, 0.2}, {0.5, -2.0}}, {{0.0, 3.0}}},
+                                   {{30.0, -20.0}, {{31.0, -20.0}}, {}},
+                                   {{-25.0, 40.0}, {{-26.0, 40.0}}, {{-25.0, 45.0}}},
+                                   {{2.0, 1.0}, {{2.5, 1.5}}, {}}};
+  MultiResolutionMap grown(options);
+  std::vector<MultiResolutionMap::ScanBounds> bounds;
+  for (const Scan& scan : scans) {
+    grown.InsertScan(scan.origin, scan.hits, scan.free_ends);
+    bounds.push_back(MultiResolutionMap::BoundsOf(scan.origin, scan.hits, scan.free_ends));
+  }
+  // Reused after other contents, as a rebuild reuses the map it replaces.
+  MultiResolutionMap sized(options);
+  sized.InsertScan({100.0, 100.0}, {{101.0, 100.0}}, {});
+  sized.ResetFor(bounds);
+  CHECK(sized.empty());
+  for (const Scan& scan : scans) sized.InsertScan(scan.origin, scan.hits, scan.free_ends);
+  for (int k = 0; k < grown.num_levels(); ++k) {
+    const LogOddsGrid& a = grown.level(k);
+    const LogOddsGrid& b = sized.level(k);
+    REQUIRE(a.min_x() == b.min_x());
+    REQUIRE(a.min_y() == b.min_y());
+    REQUIRE(a.width() == b.width());
+    REQUIRE(a.height() == b.height());
+    int differing = 0;
+    for (int y = a.min_y(); y < a.min_y() + a.height(); ++y) {
+      for (int x = a.min_x(); x < a.min_x() + a.width(); ++x) {
+        double value_a = 0, du_a = 0, dv_a = 0, value_b = 0, du_b = 0, dv_b = 0;
+        a.Interpolate(x, y, &value_a, &du_a, &dv_a);
+        b.Interpolate(x, y, &value_b, &du_b, &dv_b);
+        if (a.LogOdds(x, y) != b.LogOdds(x, y) || a.Known(x, y) != b.Known(x, y) ||
+            value_a != value_b) {
+          ++differing;
+        }
+      }
+    }
+    CHECK(differing == 0);
+  }
+  CHECK(CountCells(sized.ToOccupancyGrid()).occupied ==
+        CountCells(grown.ToOccupancyGrid()).occupied);
 }
 
 }  // namespace
