@@ -96,6 +96,9 @@ class LogOddsGrid {
   bool Known(int x, int y) const;
   double LogOdds(int x, int y) const;
   float Probability(int x, int y) const;
+  // The window's probabilities, row by row (width() per row), for loops that check their
+  // bounds once rather than per cell.
+  const float* probabilities() const { return probability_.data(); }
 
   // Bilinear interpolation of the probabilities at continuous cell coordinates (u, v), in
   // which cell (i, j)'s value sits at (i, j), i.e. u = x / resolution - 0.5. Writes the

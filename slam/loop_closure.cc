@@ -3,6 +3,8 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -27,18 +29,33 @@ std::vector<Candidate> ScoreCandidates(const LogOddsGrid& grid,
       static_cast<int>(std::ceil(options.angular_window / options.angular_step));
   std::vector<Candidate> candidates;
   std::vector<Eigen::Vector2i> cells(sparse.size());
+  std::vector<ptrdiff_t> flat(sparse.size());
   for (int a = -angular_steps; a <= angular_steps; ++a) {
     const double angle = initial.angle() + a * options.angular_step;
     const Rigid2 rotated(initial.translation(), angle);
+    Eigen::Vector2i low(std::numeric_limits<int>::max(), std::numeric_limits<int>::max());
+    Eigen::Vector2i high(std::numeric_limits<int>::min(), std::numeric_limits<int>::min());
     for (size_t i = 0; i < sparse.size(); ++i) {
       const Eigen::Vector2d p = rotated * sparse[i];
       cells[i] = Eigen::Vector2i(static_cast<int>(std::floor(p.x() * inv)),
                                  static_cast<int>(std::floor(p.y() * inv)));
+      low = low.cwiseMin(cells[i]);
+      high = high.cwiseMax(cells[i]);
+      flat[i] = static_cast<ptrdiff_t>(cells[i].y() - grid.min_y()) * grid.width() +
+                (cells[i].x() - grid.min_x());
     }
     for (int dy = -linear_steps; dy <= linear_steps; ++dy) {
       for (int dx = -linear_steps; dx <= linear_steps; ++dx) {
         double sum = 0.0;
-        for (const Eigen::Vector2i& c : cells) sum += grid.Probability(c.x() + dx, c.y() + dy);
+        if (grid.Contains(low.x() + dx, low.y() + dy) &&
+            grid.Contains(high.x() + dx, high.y() + dy)) {
+          // Every cell is inside: one offset into the window, in the same order of sums.
+          const float* shifted =
+              grid.probabilities() + static_cast<ptrdiff_t>(dy) * grid.width() + dx;
+          for (const ptrdiff_t index : flat) sum += shifted[index];
+        } else {
+          for (const Eigen::Vector2i& c : cells) sum += grid.Probability(c.x() + dx, c.y() + dy);
+        }
         Candidate candidate;
         candidate.score = sum / static_cast<double>(cells.size());
         candidate.offset = Eigen::Vector2d(dx, dy) * grid.resolution();
