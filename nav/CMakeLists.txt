@@ -6,6 +6,7 @@ add_library(mrslam_nav
   path_smoother.cc
   local_controller.cc
   map_stats.cc
+  reachable_area.cc
   navigator.cc)
 target_include_directories(mrslam_nav PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mrslam_nav PUBLIC mrslam::common Eigen3::Eigen)

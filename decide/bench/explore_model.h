@@ -54,16 +54,6 @@ struct ExploreModelResult {
   std::vector<double> robot_coverage;
 };
 
-// The free area an explorer can be asked to know, as a mask over `floor_plan`'s cells (1:
-// counts): the free cells the centre of a disc of `robot_radius_m` can reach from any of
-// `starts`, plus the free cells a laser sees from there within `rim_m` (straight lines through
-// free cells). The rim takes in what the disc cannot cover itself: the band along walls, the
-// gaps between clutter, and what shows of a room through a gap narrower than the robot. Free
-// cells round a corner behind such a gap are seen from nowhere the robot can go, so that no
-// explorer could know them; they do not count.
-std::vector<uint8_t> ReachableFreeArea(const OccupancyGrid& floor_plan, double robot_radius_m,
-                                       const std::vector<Eigen::Vector2d>& starts, double rim_m);
-
 // Runs one exploration of `floor_plan` (occupied = wall, anything else free).
 ExploreModelResult RunExploreModel(const OccupancyGrid& floor_plan,
                                    const std::vector<ExploreModelRobot>& robots,

@@ -46,40 +46,5 @@ TEST_CASE("team model: one robot alone explores with its own frontiers", "[decid
   CHECK(r.overlap == Approx(r.coverage - 1.0));
 }
 
-// Two rooms at 5 cm: the robot's room on the left, and beyond a wall at x = 40 a room it
-// cannot enter, through a gap of 0.25 m (narrower than the robot's 0.354 m). A wall stub in
-// the right room, 0.5 m above the gap, hides the part of the room above it from the gap,
-// though free space joins them round the stub's end.
-OccupancyGrid RoomBehindNarrowGap() {
-  std::vector<std::string> rows(60, std::string(100, '.'));
-  for (auto& row : rows) row.front() = row.back() = row[40] = '#';
-  rows.front() = rows.back() = std::string(100, '#');
-  for (int r = 28; r < 33; ++r) rows[r][40] = '.';  // the gap, rows 28..32
-  for (int x = 40; x < 70; ++x) rows[18][x] = '#';  // the stub, 0.5 m above the gap
-  return testing::GridFromAscii(rows, 0.05);
-}
-
-TEST_CASE("team model: the reachable area is what the robot can reach or see from there",
-          "[decide]") {
-  const OccupancyGrid plan = RoomBehindNarrowGap();
-  const auto counts = [&](const std::vector<uint8_t>& mask, int x, int row) {
-    return mask[plan.geometry.Index(x, plan.height() - 1 - row)] != 0;
-  };
-  const std::vector<uint8_t> mask = ReachableFreeArea(plan, 0.177, {{1.0, 1.5}}, 1.5);
-  CHECK(counts(mask, 20, 30));       // the robot's room
-  CHECK(counts(mask, 1, 1));         // its corner: the disc cannot go there, the laser sees it
-  CHECK_FALSE(counts(mask, 40, 0));  // walls never count
-  CHECK(counts(mask, 41, 30));       // the gap and what shows through it
-  CHECK(counts(mask, 55, 30));
-  CHECK_FALSE(counts(mask, 80, 30));  // farther through the gap than the rim
-  CHECK_FALSE(counts(mask, 45, 10));  // round the stub's corner: seen from nowhere reachable
-  CHECK_FALSE(counts(mask, 42, 50));  // just beyond the wall, out of the gap's line of sight
-  // With a wider rim, more of the room behind the gap shows through it, never the corner.
-  const std::vector<uint8_t> wide = ReachableFreeArea(plan, 0.177, {{1.0, 1.5}}, 4.0);
-  CHECK(counts(wide, 80, 30));
-  CHECK_FALSE(counts(wide, 45, 10));
-  CHECK_FALSE(counts(wide, 42, 50));
-}
-
 }  // namespace
 }  // namespace mrslam::decide

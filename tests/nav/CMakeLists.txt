@@ -1,7 +1,7 @@
 # Navigation tests. Their ctest area is decide (issue 5 owns navigation).
 mrslam_add_catch_test(mrslam_nav_tests decide
   SOURCES cost_map_test.cc grid_planner_test.cc path_smoother_test.cc local_controller_test.cc
-          navigator_test.cc
+          navigator_test.cc reachable_area_test.cc
   LIBS mrslam::nav)
 
 # mrslam-nav itself over LCM.

@@ -1,0 +1,70 @@
+#include "nav/reachable_area.h"
+
+#include <cmath>
+#include <deque>
+
+#include "nav/cost_map.h"
+
+namespace mrslam::nav {
+
+std::vector<uint8_t> ReachableFreeArea(const OccupancyGrid& plan, double robot_radius_m,
+                                       const std::vector<Eigen::Vector2d>& starts, double rim_m) {
+  const GridGeometry& g = plan.geometry;
+  CostMapOptions truth_options;
+  truth_options.robot_radius_m = robot_radius_m;
+  const CostMap truth = BuildCostMap(plan, truth_options);
+  std::vector<uint8_t> reachable(g.NumCells(), 0);
+  std::deque<int> queue;
+  for (const Eigen::Vector2d& start : starts) {
+    const Eigen::Vector2i c = g.CellOf(start);
+    if (!g.Contains(c.x(), c.y())) continue;
+    const int i = static_cast<int>(g.Index(c.x(), c.y()));
+    if (reachable[i]) continue;
+    reachable[i] = 1;
+    queue.push_back(i);
+  }
+  const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+  std::vector<int> rim_sources;  // cells of the disc's component next to a cell outside it
+  while (!queue.empty()) {
+    const int i = queue.front();
+    queue.pop_front();
+    const int x = i % g.width, y = i / g.width;
+    bool border = false;
+    for (int k = 0; k < 4; ++k) {
+      const int nx = x + dx[k], ny = y + dy[k];
+      if (!truth.IsTraversable(nx, ny)) {
+        border = true;
+        continue;
+      }
+      const int ni = static_cast<int>(g.Index(nx, ny));
+      if (reachable[ni]) continue;
+      reachable[ni] = 1;
+      queue.push_back(ni);
+    }
+    if (border) rim_sources.push_back(i);
+  }
+  // A ray from inside the component leaves it through a border cell, so casting from the
+  // border cells sees what any of its cells sees within the rim. One-degree steps keep the
+  // rays closer than a cell apart out to 2.8 m.
+  std::vector<uint8_t> seen = reachable;
+  const int rays = 360;
+  const double step = 0.5 * g.resolution;
+  for (const int i : rim_sources) {
+    const Eigen::Vector2d from = g.CellCenter(i % g.width, i / g.width);
+    for (int k = 0; k < rays; ++k) {
+      const double a = 2.0 * M_PI * k / rays;
+      const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+      for (double r = step; r <= rim_m; r += step) {
+        const Eigen::Vector2i c = g.CellOf(from + r * dir);
+        if (!g.Contains(c.x(), c.y())) break;
+        const size_t ci = g.Index(c.x(), c.y());
+        if (plan.cells[ci] >= 50) break;
+        seen[ci] = 1;
+      }
+    }
+  }
+  for (size_t i = 0; i < seen.size(); ++i) seen[i] = seen[i] && plan.cells[i] < 50 ? 1 : 0;
+  return seen;
+}
+
+}  // namespace mrslam::nav
