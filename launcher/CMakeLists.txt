@@ -5,6 +5,7 @@ add_library(mrslam_launcher process_group.cc run_monitor.cc run_evaluator.cc run
   slam_command.cc process_sections.cc)
 target_include_directories(mrslam_launcher PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mrslam_launcher PUBLIC mrslam::scenario mrslam::sim_clock mrslam::lcmio
+  mrslam::nav
   nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads ${OpenCV_LIBS})
 target_link_libraries(mrslam_launcher PUBLIC mrslam::datasets)  # mrslam slam
 target_link_libraries(mrslam_launcher PUBLIC mrslam::datasets_play)  # log robots in mrslam run

@@ -134,6 +134,8 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   md << "| T90 (90 % of the reachable free area known) | " << Number(report["t90_s"], 1, " s")
      << " |\n";
   md << "| coverage at the end | " << Number(report["coverage"], 1, " %", 100.0) << " |\n";
+  md << "| coverage of every free cell joined to a start (older figure) | "
+     << Number(report.value("coverage_connected_free", nlohmann::json()), 1, " %", 100.0) << " |\n";
   md << "| reconstruction error | " << Number(report["reconstruction_error_m"], 1, " cm", 100.0)
      << " |\n";
   const nlohmann::json merge = report.value("merge", nlohmann::json::object());

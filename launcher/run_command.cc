@@ -441,6 +441,7 @@ RunMonitor::Config MonitorConfig(const RunPlan& plan) {
   config.lockstep = plan.lockstep;
   config.robots = plan.robots;
   for (const auto& r : plan.scenario.robots) config.starts.push_back(r.start);
+  config.robot_radius_m = plan.scenario.robot.radius;
   config.floor_plan = &plan.scenario.floor_plan;
   config.unknown_is_wall = plan.scenario.sim.unknown_is_wall;
   return config;
@@ -739,6 +740,7 @@ nlohmann::json BuildReport(const RunArgs& args, const RunPlan& plan, const RunOu
   nlohmann::json report = RunHeader(args, plan, *end_reason, sim_time);
   report["t90_s"] = heard.value("t90_s", nlohmann::json(nullptr));
   report["coverage"] = heard.value("coverage", nlohmann::json(nullptr));
+  report["coverage_connected_free"] = heard.value("coverage_connected_free", nlohmann::json());
   report["reconstruction_error_m"] = heard.value("reconstruction_error_m", nlohmann::json(nullptr));
   report["coverage_series"] = heard.value("coverage_series", nlohmann::json::array());
   report["wall_time_s"] = outcome.wall_time;

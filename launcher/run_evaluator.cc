@@ -3,44 +3,75 @@
 #include <deque>
 #include <opencv2/imgproc.hpp>
 
+#include "nav/reachable_area.h"
+
 namespace mrslam::launcher {
 namespace {
 
 bool IsFree(int8_t value) { return value >= 0 && value < 50; }
 
-}  // namespace
-
-RunEvaluator::RunEvaluator(const OccupancyGrid& floor_plan,
-                           const std::vector<Eigen::Vector2d>& starts,
-                           const RunEvaluatorOptions& options)
-    : geometry_(floor_plan.geometry) {
-  const int w = geometry_.width, h = geometry_.height;
-  // Reachable free area: 8-connected flood fill from every start over free cells.
-  std::vector<uint8_t> seen(geometry_.NumCells(), 0);
+// Centres of the free cells 8-connected to a start through free cells.
+std::vector<Eigen::Vector2d> ConnectedFreeCells(const OccupancyGrid& floor_plan,
+                                                const std::vector<Eigen::Vector2d>& starts) {
+  const GridGeometry& g = floor_plan.geometry;
+  std::vector<Eigen::Vector2d> centres;
+  std::vector<uint8_t> seen(g.NumCells(), 0);
   std::deque<Eigen::Vector2i> queue;
   for (const auto& start : starts) {
-    const Eigen::Vector2i c = geometry_.CellOf(start);
-    if (geometry_.Contains(c.x(), c.y()) && IsFree(floor_plan.at(c.x(), c.y())) &&
-        !seen[geometry_.Index(c.x(), c.y())]) {
-      seen[geometry_.Index(c.x(), c.y())] = 1;
+    const Eigen::Vector2i c = g.CellOf(start);
+    if (g.Contains(c.x(), c.y()) && IsFree(floor_plan.at(c.x(), c.y())) &&
+        !seen[g.Index(c.x(), c.y())]) {
+      seen[g.Index(c.x(), c.y())] = 1;
       queue.push_back(c);
     }
   }
   while (!queue.empty()) {
     const Eigen::Vector2i c = queue.front();
     queue.pop_front();
-    reachable_.push_back(geometry_.CellCenter(c.x(), c.y()));
+    centres.push_back(g.CellCenter(c.x(), c.y()));
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         const int x = c.x() + dx, y = c.y() + dy;
-        if (!geometry_.Contains(x, y)) continue;
-        const size_t i = geometry_.Index(x, y);
+        if (!g.Contains(x, y)) continue;
+        const size_t i = g.Index(x, y);
         if (seen[i] || !IsFree(floor_plan.cells[i])) continue;
         seen[i] = 1;
         queue.emplace_back(x, y);
       }
     }
   }
+  return centres;
+}
+
+// Centres of nav::ReachableFreeArea's cells, on the plan as the simulator sees it.
+std::vector<Eigen::Vector2d> DiscReachableCells(const OccupancyGrid& floor_plan,
+                                                const std::vector<Eigen::Vector2d>& starts,
+                                                const RunEvaluatorOptions& options) {
+  OccupancyGrid as_simulated = floor_plan;
+  for (int8_t& v : as_simulated.cells) {
+    if (v < 0) v = options.unknown_is_wall ? kCellOccupied : kCellFree;
+  }
+  const std::vector<uint8_t> reachable =
+      nav::ReachableFreeArea(as_simulated, options.robot_radius_m, starts, options.reachable_rim_m);
+  const GridGeometry& g = floor_plan.geometry;
+  std::vector<Eigen::Vector2d> centres;
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      if (reachable[g.Index(x, y)]) centres.push_back(g.CellCenter(x, y));
+    }
+  }
+  return centres;
+}
+
+}  // namespace
+
+RunEvaluator::RunEvaluator(const OccupancyGrid& floor_plan,
+                           const std::vector<Eigen::Vector2d>& starts,
+                           const RunEvaluatorOptions& options)
+    : geometry_(floor_plan.geometry),
+      reachable_(DiscReachableCells(floor_plan, starts, options)),
+      connected_free_(ConnectedFreeCells(floor_plan, starts)) {
+  const int w = geometry_.width, h = geometry_.height;
   // Distance to the nearest wall cell (a wall is occupied, or unknown when that is a wall).
   cv::Mat not_wall(h, w, CV_8UC1);
   for (int y = 0; y < h; ++y) {
@@ -62,11 +93,20 @@ RunEvaluator::RunEvaluator(const OccupancyGrid& floor_plan,
 }
 
 double RunEvaluator::Coverage(const std::vector<PlacedGrid>& maps) const {
-  if (reachable_.empty()) return 0.0;
+  return KnownShare(reachable_, maps);
+}
+
+double RunEvaluator::ConnectedFreeCoverage(const std::vector<PlacedGrid>& maps) const {
+  return KnownShare(connected_free_, maps);
+}
+
+double RunEvaluator::KnownShare(const std::vector<Eigen::Vector2d>& points,
+                                const std::vector<PlacedGrid>& maps) {
+  if (points.empty()) return 0.0;
   std::vector<Rigid2> world_to_grid;
   for (const auto& m : maps) world_to_grid.push_back(m.grid_to_world.inverse());
   size_t known = 0;
-  for (const Eigen::Vector2d& point : reachable_) {
+  for (const Eigen::Vector2d& point : points) {
     for (size_t i = 0; i < maps.size(); ++i) {
       const OccupancyGrid& grid = *maps[i].grid;
       const Eigen::Vector2i c = grid.geometry.CellOf(world_to_grid[i] * point);
@@ -76,7 +116,7 @@ double RunEvaluator::Coverage(const std::vector<PlacedGrid>& maps) const {
       }
     }
   }
-  return static_cast<double>(known) / reachable_.size();
+  return static_cast<double>(known) / points.size();
 }
 
 double RunEvaluator::WallDistance(const Eigen::Vector2d& world) const {

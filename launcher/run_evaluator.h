@@ -16,28 +16,41 @@ struct PlacedGrid {
 
 struct RunEvaluatorOptions {
   bool unknown_is_wall = true;  // as the simulator treats the floor plan
+  double robot_radius_m = 0.177;
+  // As mrslam-bench-explore's reachable_rim_m: how far past where the disc can go the
+  // laser's view still counts.
+  double reachable_rim_m = 1.5;
 };
 
 // Ground-truth scores of estimated maps, for reports only: never robot-side. Coverage is the
-// share of the reachable free area (free floor-plan cells connected to a robot's start) that
-// is known (free or occupied) in the union of the placed maps; the reconstruction error is
-// the mean distance from the maps' occupied cells to the nearest true wall.
+// share of the reachable free area that is known (free or occupied) in the union of the
+// placed maps. That area is the explore bench's (nav::ReachableFreeArea): where the robot's
+// disc can go from a start, plus what its laser sees from there within the rim, so that a
+// room behind a gap narrower than the robot does not count. The older figure, every free
+// cell 8-connected to a start, is kept beside it. The reconstruction error is the mean
+// distance from the maps' occupied cells to the nearest true wall.
 class RunEvaluator {
  public:
   RunEvaluator(const OccupancyGrid& floor_plan, const std::vector<Eigen::Vector2d>& starts,
                const RunEvaluatorOptions& options = {});
 
   size_t reachable_cells() const { return reachable_.size(); }
+  size_t connected_free_cells() const { return connected_free_.size(); }
   double Coverage(const std::vector<PlacedGrid>& maps) const;
+  // The known share of the free cells connected to a start (the figure before the disc).
+  double ConnectedFreeCoverage(const std::vector<PlacedGrid>& maps) const;
   // Mean distance (m) of occupied map cells to the nearest true wall; -1 without any.
   double ReconstructionError(const std::vector<PlacedGrid>& maps) const;
 
  private:
   double WallDistance(const Eigen::Vector2d& world) const;
+  static double KnownShare(const std::vector<Eigen::Vector2d>& points,
+                           const std::vector<PlacedGrid>& maps);
 
   GridGeometry geometry_;
-  std::vector<Eigen::Vector2d> reachable_;  // world centres of reachable free cells
-  std::vector<float> wall_distance_;        // per floor-plan cell, m (distance transform)
+  std::vector<Eigen::Vector2d> reachable_;       // world centres of reachable free cells
+  std::vector<Eigen::Vector2d> connected_free_;  // world centres of free cells joined to a start
+  std::vector<float> wall_distance_;             // per floor-plan cell, m (distance transform)
 };
 
 // How far the merger placed each robot's map from where it truly lies. `to_global[i]` takes

@@ -82,6 +82,7 @@ RunMonitor::RunMonitor(const Config& config) : config_(config), robots_(config.r
     for (const auto& s : config.starts) starts.push_back(s.translation());
     RunEvaluatorOptions evaluator_options;
     evaluator_options.unknown_is_wall = config.unknown_is_wall;
+    evaluator_options.robot_radius_m = config.robot_radius_m;
     evaluator_ = std::make_unique<RunEvaluator>(*config.floor_plan, starts, evaluator_options);
   }
   for (const auto& robot : robots_) tracks_[robot];
@@ -418,7 +419,9 @@ void RunMonitor::UpdatePlacements(double time_s) {
 void RunMonitor::SampleCoverage(double time_s) {
   CoverageSample sample;
   sample.time_s = time_s;
-  sample.team = evaluator_->Coverage(TeamMaps());
+  const std::vector<PlacedGrid> team_maps = TeamMaps();
+  sample.team = evaluator_->Coverage(team_maps);
+  sample.team_connected_free = evaluator_->ConnectedFreeCoverage(team_maps);
   for (size_t i = 0; i < robots_.size(); ++i) {
     const RobotTrack& t = tracks_.at(robots_[i]);
     sample.per_robot.push_back(t.has_map ? evaluator_->Coverage({{&t.map, config_.starts[i]}})
@@ -517,6 +520,7 @@ nlohmann::json RunMonitor::RobotsJson(double seconds) const {
 
 void RunMonitor::AddCoverage(nlohmann::json* json) const {
   (*json)["coverage"] = coverage_.back().team;
+  (*json)["coverage_connected_free"] = coverage_.back().team_connected_free;
   (*json)["t90_s"] = nullptr;
   for (const auto& sample : coverage_) {
     if (sample.team >= 0.9) {
@@ -528,7 +532,10 @@ void RunMonitor::AddCoverage(nlohmann::json* json) const {
   (*json)["reconstruction_error_m"] = error >= 0 ? nlohmann::json(error) : nlohmann::json(nullptr);
   nlohmann::json series = nlohmann::json::array();
   for (const auto& sample : coverage_) {
-    series.push_back({{"t", sample.time_s}, {"team", sample.team}, {"robots", sample.per_robot}});
+    series.push_back({{"t", sample.time_s},
+                      {"team", sample.team},
+                      {"team_connected_free", sample.team_connected_free},
+                      {"robots", sample.per_robot}});
   }
   (*json)["coverage_series"] = series;
   for (size_t i = 0; i < robots_.size(); ++i) {

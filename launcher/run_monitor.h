@@ -34,6 +34,7 @@ class RunMonitor {
     std::vector<Rigid2> starts;  // true start poses: each robot's map frame in the world
     const OccupancyGrid* floor_plan = nullptr;  // for coverage and reconstruction error
     bool unknown_is_wall = true;
+    double robot_radius_m = 0.177;   // the robots', for the reachable area
     double coverage_period_s = 1.0;  // sim seconds between coverage samples
     // A robot placed in the global map farther than this from its true pose, beyond the SLAM
     // drift of it and of the global frame's robot, is a wrong merge.
@@ -81,6 +82,7 @@ class RunMonitor {
   struct CoverageSample {
     double time_s = 0.0;
     double team = 0.0;
+    double team_connected_free = 0.0;  // RunEvaluator::ConnectedFreeCoverage
     std::vector<double> per_robot;
   };
 

@@ -32,6 +32,30 @@ TEST_CASE("evaluator: coverage counts the reachable free area only") {
   CHECK(evaluator.Coverage({}) == 0.0);
 }
 
+TEST_CASE(
+    "evaluator: a room behind a gap narrower than the robot counts only in the older "
+    "figure") {
+  OccupancyGrid plan = Room();
+  for (int y = 20; y < 25; ++y) plan.at(60, y) = kCellFree;  // a 0.25 m gap into the closet
+  RunEvaluator evaluator(plan, {Eigen::Vector2d(1.0, 1.0)});
+  // The closet is 18 x 58 free cells: free space joins it, the 0.354 m disc cannot pass,
+  // and the laser sees into it through the gap within the 1.5 m rim only.
+  CHECK(evaluator.connected_free_cells() == 59 * 58 + 5 + 18 * 58);
+  CHECK(evaluator.reachable_cells() > 59 * 58);
+  CHECK(evaluator.reachable_cells() < 59 * 58 + 5 + 18 * 58);
+  // A map that knows the left room and the gap, and nothing of the closet.
+  OccupancyGrid left = plan;
+  for (int y = 0; y < 60; ++y) {
+    for (int x = 61; x < 80; ++x) left.at(x, y) = kCellUnknown;
+  }
+  const double old_figure = evaluator.ConnectedFreeCoverage({{&left, Rigid2()}});
+  const double new_figure = evaluator.Coverage({{&left, Rigid2()}});
+  CHECK(old_figure == Approx((59.0 * 58 + 5) / (59.0 * 58 + 5 + 18 * 58)));
+  CHECK(new_figure > old_figure);
+  CHECK(evaluator.Coverage({{&plan, Rigid2()}}) == Approx(1.0));
+  CHECK(evaluator.ConnectedFreeCoverage({{&plan, Rigid2()}}) == Approx(1.0));
+}
+
 TEST_CASE("evaluator: maps are placed through their transform into the world") {
   const OccupancyGrid room = Room();
   RunEvaluator evaluator(room, {Eigen::Vector2d(1.0, 1.0)});
