@@ -146,12 +146,16 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   md << "| merge time, median / max | " << Number(merge.value("median_ms", nlohmann::json()), 1)
      << " / " << Number(merge.value("max_ms", nlohmann::json()), 1) << " ms |\n";
   const nlohmann::json messages = report.value("messages", nlohmann::json::object());
+  const nlohmann::json stuck = report.value("stuck_near_start", nlohmann::json::object());
+  md << "| robots that stayed within " << Number(stuck.value("radius_m", nlohmann::json()), 1, " m")
+     << " of their start for over " << Number(stuck.value("after_s", nlohmann::json()), 0, " s")
+     << " | " << stuck.value("robots", 0) << " |\n";
   md << "| messages dropped: undecodable / of other runs / for other robots | "
      << messages.value("undecodable", 0) << " / " << messages.value("foreign_run", 0) << " / "
      << messages.value("wrong_robot", 0) << " |\n\n";
   md << "| robot | state | distance | ATE RMSE | own coverage | in global map | placement error "
-        "| map kB/s |\n"
-     << "|---|---|---|---|---|---|---|---|\n";
+        "| map kB/s | time near its start |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : report.value("robots", nlohmann::json::array())) {
     const nlohmann::json& state = Field(r, "state");
     md << "| " << r.value("name", "?") << " | "
@@ -161,7 +165,11 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
        << Number(Field(r, "coverage"), 1, " %", 100.0) << " | "
        << (Field(r, "merged").is_boolean() && Field(r, "merged").get<bool>() ? "yes" : "no")
        << " | " << Number(Field(r, "placement_error_m"), 1, " cm", 100.0) << " | "
-       << Number(Field(r, "map_kbps"), 2) << " |\n";
+       << Number(Field(r, "map_kbps"), 2) << " | " << Number(Field(r, "near_start_s"), 0, " s")
+       << (Field(r, "left_start").is_boolean() && !Field(r, "left_start").get<bool>()
+               ? " (never left)"
+               : "")
+       << " |\n";
   }
   md << "\n";
   if (have_plot) md << "## Coverage over time\n\n![coverage](coverage.png)\n\n";

@@ -680,7 +680,7 @@ nlohmann::json RobotReports(const RunPlan& plan, const nlohmann::json& sim_summa
       r["final_pose"] = s.value("final_pose", nlohmann::json::array());
     }
     const nlohmann::json& h = heard["robots"][robot];
-    for (const char* key : {"ate_rmse_m", "ate_max_m", "ate_samples"})
+    for (const char* key : {"ate_rmse_m", "ate_max_m", "ate_samples", "near_start_s", "left_start"})
       r[key] = h.value(key, nlohmann::json());
     r["map_kbps"] = h["map_kbps"];
     r["state"] = h["state"];
@@ -762,6 +762,7 @@ nlohmann::json BuildReport(const RunArgs& args, const RunPlan& plan, const RunOu
   report["faults"] = heard["faults"];
   report["robots"] = RobotReports(plan, sim_summary, heard);
   AddTeamTotals(&report);
+  report["stuck_near_start"] = heard["stuck_near_start"];
   report["channels"] = heard["channels"];
   report["foreign_messages"] = heard["foreign_messages"];
   if (!args.log_path.empty()) {

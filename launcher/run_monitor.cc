@@ -58,6 +58,20 @@ AteResult ComputeAte(const std::map<int64_t, Rigid2>& ground_truth,
   return result;
 }
 
+NearStart TimeNearStart(const std::map<int64_t, Rigid2>& ground_truth, double radius_m) {
+  NearStart near;
+  if (ground_truth.empty()) return near;
+  const auto& [first_utime, start] = *ground_truth.begin();
+  for (const auto& [utime, pose] : ground_truth) {
+    near.seconds = (utime - first_utime) * 1e-6;
+    if ((pose.translation() - start.translation()).norm() > radius_m) {
+      near.left = true;
+      break;
+    }
+  }
+  return near;
+}
+
 std::string TumTrajectory(const std::map<int64_t, Rigid2>& poses, const Rigid2& frame) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(6);
@@ -509,6 +523,9 @@ nlohmann::json RunMonitor::RobotsJson(double seconds) const {
     r["ate_rmse_m"] = ate.samples > 0 ? nlohmann::json(ate.rmse_m) : nlohmann::json(nullptr);
     r["ate_max_m"] = ate.samples > 0 ? nlohmann::json(ate.max_m) : nlohmann::json(nullptr);
     r["ate_samples"] = ate.samples;
+    const NearStart near = TimeNearStart(track.ground_truth, config_.near_start_m);
+    r["near_start_s"] = near.seconds;
+    r["left_start"] = near.left;
     const auto map_it = channels_.find(lcmio::MapChannel(robot));
     r["map_kbps"] = map_it == channels_.end() ? 0.0 : map_it->second.bytes / 1000.0 / seconds;
     r["state"] = track.last_state_name.empty() ? nlohmann::json(nullptr)
@@ -607,6 +624,13 @@ nlohmann::json RunMonitor::Summary(double sim_seconds) {
   const double seconds = std::max(sim_seconds, 1e-9);
   json["channels"] = ChannelsJson(seconds);
   json["robots"] = RobotsJson(seconds);
+  int stuck = 0;
+  for (const auto& r : json["robots"]) {
+    if (r.value("near_start_s", 0.0) > config_.stuck_near_start_s) ++stuck;
+  }
+  json["stuck_near_start"] = {{"robots", stuck},
+                              {"radius_m", config_.near_start_m},
+                              {"after_s", config_.stuck_near_start_s}};
   // Coverage, T90 and reconstruction error, from the final sample and the series.
   if (evaluator_ && !coverage_.empty()) AddCoverage(&json);
   json["merge"] = AddPlacementsAndMerge(&json);

@@ -40,6 +40,10 @@ class RunMonitor {
     // drift of it and of the global frame's robot, is a wrong merge.
     double wrong_placement_m = 0.5;
     double wrong_placement_deg = 5.0;
+    // A robot that stays within near_start_m of its start for longer than stuck_near_start_s
+    // is counted as stuck there (robots_stuck_near_start).
+    double near_start_m = 2.0;
+    double stuck_near_start_s = 30.0;
     // How long the clock waits for a restarted participant to join (wall s): less than the
     // sim's participant timeout, after which it would drop the launcher itself.
     double join_wait_s = 5.0;
@@ -199,6 +203,14 @@ struct AteResult {
 };
 AteResult ComputeAte(const std::map<int64_t, Rigid2>& ground_truth,
                      const std::map<int64_t, Rigid2>& estimate);
+
+// How long a robot stayed near where it started: from its first ground-truth pose until it
+// was first farther than `radius_m` from it, or until its last pose when it never was.
+struct NearStart {
+  double seconds = 0.0;
+  bool left = false;
+};
+NearStart TimeNearStart(const std::map<int64_t, Rigid2>& ground_truth, double radius_m);
 
 // TUM trajectory text, a line "t x y z qx qy qz qw" per pose (t in s, z 0, the heading as a
 // rotation about z), each pose taken into a frame: frame * pose.

@@ -70,5 +70,21 @@ TEST_CASE("run monitor: a bad map or counts report is counted as a handler error
   CHECK(summary["channels"][lcmio::MapChannel("Jade")]["messages"] == 1);
 }
 
+TEST_CASE("time near the start runs until the robot first leaves the radius") {
+  std::map<int64_t, Rigid2> truth;
+  // Starts at (1, 1), wanders within 2 m for 40 s, leaves at 41 s, comes back at 60 s.
+  for (int t = 0; t <= 40; ++t) truth[(5 + t) * 1000000LL] = Rigid2(1.0 + 0.04 * t, 1.0, 0.0);
+  truth[46 * 1000000LL] = Rigid2(3.5, 1.0, 0.0);
+  truth[65 * 1000000LL] = Rigid2(1.0, 1.0, 0.0);
+  const NearStart near = TimeNearStart(truth, 2.0);
+  CHECK(near.left);
+  CHECK(near.seconds == Approx(41.0));  // from its first pose at 5 s
+  CHECK(TimeNearStart(truth, 2.4).seconds == Approx(41.0));
+  CHECK_FALSE(TimeNearStart(truth, 3.0).left);
+  CHECK_FALSE(TimeNearStart(truth, 5.0).left);
+  CHECK(TimeNearStart(truth, 5.0).seconds == Approx(60.0));
+  CHECK(TimeNearStart({}, 2.0).seconds == 0.0);
+}
+
 }  // namespace
 }  // namespace mrslam::launcher
