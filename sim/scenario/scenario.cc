@@ -10,6 +10,7 @@
 #include "common/errors.h"
 #include "common/map_image.h"
 #include "common/options_section.h"
+#include "sim/scenario/floor_plan_preparation.h"
 
 namespace mrslam::sim {
 namespace {
@@ -97,7 +98,7 @@ std::vector<double> NumberList(const Section& s, const std::string& key, const Y
 
 // `data:REL` is REL in the data directory; any other relative path is relative to the
 // scenario file's folder.
-std::string ResolveLogPath(const std::string& file, const std::string& log) {
+std::string ResolveDataPath(const std::string& file, const std::string& log) {
   static const std::string kDataPrefix = "data:";
   if (log.rfind(kDataPrefix, 0) == 0) {
     return (fs::path(DataDirectory()) / log.substr(kDataPrefix.size())).string();
@@ -115,7 +116,7 @@ void ReadLogRobot(const std::string& file, Section* s, ScenarioRobot* spec) {
   if (s->Raw("route")) s->Fail(s->Key("route"), "no route for a log robot");
   const std::string log =
       s->Required<std::string>("log", "a CARMEN log path (relative to the scenario, or data:REL)");
-  spec->log_path = ResolveLogPath(file, log);
+  spec->log_path = ResolveDataPath(file, log);
   if (!fs::is_regular_file(spec->log_path)) {
     s->Fail(s->Key("log"), "a readable log file; '" + spec->log_path + "' does not exist");
   }
@@ -149,9 +150,14 @@ ScenarioRobot ReadRobotSpec(const std::string& file, size_t index, const YAML::N
     return spec;
   }
   const YAML::Node pose = s.Raw("pose");
-  if (!pose) s.Fail(s.Key("pose"), "[x, y, theta] (missing)");
-  const auto p = NumberList(s, s.Key("pose"), pose, 3, "[x, y, theta] in metres and radians");
-  spec.start = Rigid2(p[0], p[1], p[2]);
+  if (!pose) s.Fail(s.Key("pose"), "[x, y, theta] or far_apart (missing)");
+  if (pose.IsScalar() && pose.Scalar() == "far_apart") {
+    spec.far_apart_start = true;
+  } else {
+    const auto p =
+        NumberList(s, s.Key("pose"), pose, 3, "[x, y, theta] in metres and radians, or far_apart");
+    spec.start = Rigid2(p[0], p[1], p[2]);
+  }
   const YAML::Node route = s.Raw("route");
   if (route) {
     if (!route.IsSequence()) s.Fail(s.Key("route"), "a list of [x, y] points");
@@ -180,12 +186,15 @@ void ReadFloorPlan(const std::string& path, const Section& top, const YAML::Node
   double origin_x = 0.0, origin_y = 0.0;
   plan.Optional("origin_x", &origin_x, "a number of metres");
   plan.Optional("origin_y", &origin_y, "a number of metres");
+  FloorPlanPreparation preparation;
+  plan.Optional("unknown_as_wall", &preparation.unknown_as_wall, "true or false");
+  plan.Optional("despeckle_cells", &preparation.despeckle_cells, "a number of cells");
+  if (preparation.despeckle_cells < 0) plan.Fail(plan.Key("despeckle_cells"), "a count >= 0");
   plan.RejectUnknownKeys();
   CheckPositive(plan, "resolution", image_options.resolution);
   if (!std::isfinite(origin_x)) plan.Fail(plan.Key("origin_x"), "a finite number of metres");
   if (!std::isfinite(origin_y)) plan.Fail(plan.Key("origin_y"), "a finite number of metres");
-  fs::path image_path = image;
-  if (image_path.is_relative()) image_path = fs::path(path).parent_path() / image_path;
+  const fs::path image_path = ResolveDataPath(path, image);
   scenario->floor_plan_path = image_path.string();
   try {
     LoadedMap loaded = LoadMapImage(scenario->floor_plan_path, image_options);
@@ -194,6 +203,7 @@ void ReadFloorPlan(const std::string& path, const Section& top, const YAML::Node
     throw InputError(path + ": key 'floor_plan.image': " + e.what());
   }
   if (scenario->floor_plan.empty()) plan.Fail("floor_plan.image", "a non-empty image");
+  PrepareFloorPlan(preparation, &scenario->floor_plan);
   const bool is_ros_yaml = image_path.extension() == ".yaml" || image_path.extension() == ".yml";
   if (!is_ros_yaml) scenario->floor_plan.geometry.origin = Eigen::Vector2d(origin_x, origin_y);
 }
@@ -283,6 +293,25 @@ void CheckStartInFreeSpace(const Section& top, size_t index, const ScenarioRobot
   }
 }
 
+// Robots with `pose: far_apart`, in the order listed, take FarApartStarts' poses.
+void PlaceFarApartStarts(const Section& top, Scenario* scenario) {
+  std::vector<ScenarioRobot*> placed;
+  for (ScenarioRobot& robot : scenario->robots) {
+    if (robot.far_apart_start) placed.push_back(&robot);
+  }
+  if (placed.empty()) return;
+  // A margin beyond the disc, so that no robot starts touching a wall.
+  constexpr double kClearance = 0.1;
+  const std::vector<Rigid2> starts =
+      FarApartStarts(scenario->floor_plan, static_cast<int>(placed.size()), scenario->robot.radius,
+                     kClearance, scenario->sim.unknown_is_wall);
+  if (starts.size() < placed.size()) {
+    top.Fail("robots", "room for every far_apart start; the floor plan holds " +
+                           std::to_string(starts.size()) + " of " + std::to_string(placed.size()));
+  }
+  for (size_t i = 0; i < placed.size(); ++i) placed[i]->start = starts[i];
+}
+
 // Needs the floor plan, robot radius and sim options read first, for the start checks.
 void ReadRobots(const std::string& path, const Section& top, const YAML::Node& robots,
                 Scenario* scenario) {
@@ -290,8 +319,11 @@ void ReadRobots(const std::string& path, const Section& top, const YAML::Node& r
   for (size_t i = 0; i < robots.size(); ++i) {
     ScenarioRobot spec = ReadRobotSpec(path, i, robots[i]);
     CheckUniqueName(top, i, spec.name, &names);
-    CheckStartInFreeSpace(top, i, spec, *scenario);
     scenario->robots.push_back(std::move(spec));
+  }
+  PlaceFarApartStarts(top, scenario);
+  for (size_t i = 0; i < scenario->robots.size(); ++i) {
+    CheckStartInFreeSpace(top, i, scenario->robots[i], *scenario);
   }
 }
 

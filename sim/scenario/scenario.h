@@ -57,6 +57,7 @@ struct ScenarioRobot {
   Rigid2 start;
   double start_delay = 0.0;            // s of simulation time
   std::vector<Eigen::Vector2d> route;  // scripted waypoints (benchmarks only)
+  bool far_apart_start = false;        // `pose: far_apart`: start chosen by FarApartStarts
   // A log robot replays a stretch of a real laser log (mrslam-logplay) instead of being
   // simulated; its start pose is the log's reference pose at the stretch's first scan.
   std::string log_path;   // resolved; empty for a simulated robot
