@@ -48,5 +48,29 @@ TEST_CASE("scenario: every shipped log scenario loads its logs") {
   CHECK_FALSE(paths.empty());
 }
 
+// scenarios/real_plans: floor plans made from the data directory's real maps.
+TEST_CASE("scenario: every floor plan made from a real map loads, its robots far apart") {
+  if (testing::SkipWithoutData("maps")) return;
+  int scenarios = 0;
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(MRSLAM_SOURCE_DIR) / "scenarios" / "real_plans")) {
+    if (entry.path().extension() != ".yaml") continue;
+    INFO(entry.path().string());
+    const Scenario scenario = LoadScenario(entry.path().string());
+    ++scenarios;
+    REQUIRE(scenario.robots.size() >= 3);
+    for (size_t i = 0; i < scenario.robots.size(); ++i) {
+      CHECK(scenario.robots[i].far_apart_start);
+      for (size_t j = 0; j < i; ++j) {
+        const double apart =
+            (scenario.robots[i].start.translation() - scenario.robots[j].start.translation())
+                .norm();
+        CHECK(apart > 3.0);
+      }
+    }
+  }
+  CHECK(scenarios == 18);  // 9 maps, each speckled and despeckled
+}
+
 }  // namespace
 }  // namespace mrslam::sim
