@@ -114,6 +114,27 @@ void WriteCpuTable(const nlohmann::json& report, std::ostream& md) {
   md << "\n";
 }
 
+void WriteRobotTable(const nlohmann::json& report, std::ostream& md) {
+  md << "| robot | state | distance | ATE RMSE | own coverage | in global map | placement error "
+        "| map kB/s | time near its start |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : report.value("robots", nlohmann::json::array())) {
+    const nlohmann::json& state = Field(r, "state");
+    md << "| " << r.value("name", "?") << " | "
+       << (state.is_string() ? state.get<std::string>() : "–") << " | "
+       << Number(Field(r, "distance_m"), 1, " m") << " | "
+       << Number(Field(r, "ate_rmse_m"), 1, " cm", 100.0) << " | "
+       << Number(Field(r, "coverage"), 1, " %", 100.0) << " | "
+       << (Field(r, "merged").is_boolean() && Field(r, "merged").get<bool>() ? "yes" : "no")
+       << " | " << Number(Field(r, "placement_error_m"), 1, " cm", 100.0) << " | "
+       << Number(Field(r, "map_kbps"), 2) << " | " << Number(Field(r, "near_start_s"), 0, " s")
+       << (Field(r, "left_start").is_boolean() && !Field(r, "left_start").get<bool>()
+               ? " (never left)"
+               : "")
+       << " |\n";
+  }
+}
+
 void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   namespace fs = std::filesystem;
   const bool have_plot = WriteCoveragePlot(report, (fs::path(dir) / "coverage.png").string());
@@ -153,24 +174,7 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   md << "| messages dropped: undecodable / of other runs / for other robots | "
      << messages.value("undecodable", 0) << " / " << messages.value("foreign_run", 0) << " / "
      << messages.value("wrong_robot", 0) << " |\n\n";
-  md << "| robot | state | distance | ATE RMSE | own coverage | in global map | placement error "
-        "| map kB/s | time near its start |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : report.value("robots", nlohmann::json::array())) {
-    const nlohmann::json& state = Field(r, "state");
-    md << "| " << r.value("name", "?") << " | "
-       << (state.is_string() ? state.get<std::string>() : "–") << " | "
-       << Number(Field(r, "distance_m"), 1, " m") << " | "
-       << Number(Field(r, "ate_rmse_m"), 1, " cm", 100.0) << " | "
-       << Number(Field(r, "coverage"), 1, " %", 100.0) << " | "
-       << (Field(r, "merged").is_boolean() && Field(r, "merged").get<bool>() ? "yes" : "no")
-       << " | " << Number(Field(r, "placement_error_m"), 1, " cm", 100.0) << " | "
-       << Number(Field(r, "map_kbps"), 2) << " | " << Number(Field(r, "near_start_s"), 0, " s")
-       << (Field(r, "left_start").is_boolean() && !Field(r, "left_start").get<bool>()
-               ? " (never left)"
-               : "")
-       << " |\n";
-  }
+  WriteRobotTable(report, md);
   md << "\n";
   if (have_plot) md << "## Coverage over time\n\n![coverage](coverage.png)\n\n";
   WriteCpuTable(report, md);
