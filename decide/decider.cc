@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace mrslam::decide {
 Decider::Decider(std::vector<std::string> robots, const DeciderOptions& options)
@@ -78,6 +79,7 @@ struct Decider::GroupWork {
   std::vector<int> views;  // indices into input.robots
   int first_candidate = 0;
   int num_candidates = 0;
+  OccupancyGrid grid;  // the group's map with the robots' footprints cleared
   nav::CostMap cost_map;
   std::vector<std::vector<std::string>> barred;  // per candidate: robots held back from it
 };
@@ -141,7 +143,7 @@ std::vector<Decider::GroupWork> Decider::BuildViews(double time_s,
   std::vector<GroupWork> work;
   for (const MapGroup& group : groups) {
     if (group.grid.empty()) continue;
-    GroupWork w{&group, {}, 0, 0, {}, {}};
+    GroupWork w{&group, {}, 0, 0, {}, {}, {}};
     for (const GroupMember& member : group.members) {
       auto it = records_.find(member.robot);
       if (it == records_.end()) continue;
@@ -215,11 +217,17 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
   for (const int v : w->views) {
     if (input->robots[v].state != NavState::kFailure) seeds.push_back(input->robots[v].position);
   }
-  const OccupancyGrid grid = ClearFootprints(group.grid, seeds, options_.clear_robot_footprint_m);
+  w->grid = ClearFootprints(group.grid, seeds, options_.clear_robot_footprint_m);
+  const OccupancyGrid& grid = w->grid;
   w->cost_map = nav::BuildCostMap(grid, options_.cost_map);
+  std::vector<Frontier> found = FindFrontiers(grid, seeds, options_.frontiers, &w->cost_map);
+  if (found.empty() && options_.relaxed_clearance_m > 0.0) {
+    // None fits the disc: the navigators' relaxed clearance may still get there.
+    w->cost_map = nav::BuildCostMap(grid, RelaxedCostMapOptions());
+    found = FindFrontiers(grid, seeds, options_.frontiers, &w->cost_map);
+  }
   std::vector<Frontier> frontiers =
-      DropBlacklisted(FindFrontiers(grid, seeds, options_.frontiers, &w->cost_map),
-                      BlockedPoints(group, time_s), &w->barred);
+      DropBlacklisted(std::move(found), BlockedPoints(group, time_s), &w->barred);
   w->first_candidate = static_cast<int>(input->candidates.size());
   for (const Frontier& f : frontiers) {
     Candidate c;
@@ -239,6 +247,12 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
                            group.grid.resolution() * group.grid.resolution();
 }
 
+nav::CostMapOptions Decider::RelaxedCostMapOptions() const {
+  nav::CostMapOptions relaxed = options_.cost_map;
+  relaxed.robot_radius_m = std::max(0.0, relaxed.robot_radius_m - options_.relaxed_clearance_m);
+  return relaxed;
+}
+
 std::vector<bool> Decider::FillPathCosts(const std::vector<GroupWork>& work,
                                          DecisionInput* input) const {
   input->cost.assign(input->robots.size(),
@@ -251,11 +265,20 @@ std::vector<bool> Decider::FillPathCosts(const std::vector<GroupWork>& work,
     for (int c = w.first_candidate; c < w.first_candidate + w.num_candidates; ++c) {
       targets.push_back(input->candidates[c].point);
     }
+    std::optional<nav::CostMap> relaxed;  // built for the first robot that needs it
     for (const int v : w.views) {
       const RobotView& robot = input->robots[v];
       if (robot.state == NavState::kFailure) continue;
-      const nav::DistanceField field =
+      nav::DistanceField field =
           nav::ComputeDistanceField(w.cost_map, robot.position, wavefront, &targets);
+      // A robot that reaches none of them tries the navigator's relaxed clearance.
+      const bool reaches_none = std::none_of(targets.begin(), targets.end(), [&](const auto& t) {
+        return std::isfinite(field.At(t));
+      });
+      if (reaches_none && !targets.empty() && options_.relaxed_clearance_m > 0.0) {
+        if (!relaxed) relaxed = nav::BuildCostMap(w.grid, RelaxedCostMapOptions());
+        field = nav::ComputeDistanceField(*relaxed, robot.position, wavefront, &targets);
+      }
       for (int c = w.first_candidate; c < w.first_candidate + w.num_candidates; ++c) {
         double& cost = input->cost[v][c];
         cost = field.At(input->candidates[c].point);

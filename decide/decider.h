@@ -47,6 +47,9 @@ struct DeciderOptions {
   // picture of the maps and groups is still incomplete, and the team should not all be sent
   // elsewhere at once.
   double adopt_grace_s = 3.0;
+  // A robot that can reach none of its group's frontiers is costed again with its disc this
+  // much smaller, as its navigator plans when no path fits (NavigatorOptions); 0: never.
+  double relaxed_clearance_m = 0.05;
 };
 
 // The navigator's report of a robot (robot_status_t), in its own map frame.
@@ -153,6 +156,8 @@ class Decider {
                                         std::vector<std::vector<std::string>>* barred) const;
   void AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* input,
                          RoundResult* result) const;
+  // The cost map options with the disc shrunk by relaxed_clearance_m.
+  nav::CostMapOptions RelaxedCostMapOptions() const;
   // Path costs of every live robot to its group's candidates; true where a candidate is
   // held back from some robot that could reach it.
   std::vector<bool> FillPathCosts(const std::vector<GroupWork>& work, DecisionInput* input) const;

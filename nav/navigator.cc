@@ -126,12 +126,9 @@ bool Navigator::Replan(double time_s, bool with_scan_obstacles) {
     for (const Eigen::Vector2d& p : scan_points_) {
       if (p.squaredNorm() <= range_sq) obstacles.push_back(*pose_ * p);
     }
-    const CostMap with_scan = BuildCostMap(map_, options_.cost_map, obstacles);
-    plan = PlanPath(with_scan, pose_->translation(), target_->point, options_.planner);
-    if (plan) plan->points = SmoothPath(with_scan, plan->points, options_.smoother);
+    plan = PlanOn(BuildCostMap(map_, options_.cost_map, obstacles), obstacles);
   } else {
-    plan = PlanPath(cost_map_, pose_->translation(), target_->point, options_.planner);
-    if (plan) plan->points = SmoothPath(cost_map_, plan->points, options_.smoother);
+    plan = PlanOn(cost_map_, {});
   }
   if (!plan) {
     ++plan_failures_;
@@ -141,6 +138,26 @@ bool Navigator::Replan(double time_s, bool with_scan_obstacles) {
   plan_failures_ = 0;
   path_ = std::move(plan->points);
   return true;
+}
+
+std::optional<GridPath> Navigator::PlanOn(const CostMap& map,
+                                          const std::vector<Eigen::Vector2d>& extra_obstacles) {
+  relaxed_path_ = false;
+  std::optional<GridPath> plan =
+      PlanPath(map, pose_->translation(), target_->point, options_.planner);
+  if (plan) {
+    plan->points = SmoothPath(map, plan->points, options_.smoother);
+    return plan;
+  }
+  if (!(options_.relaxed_clearance_m > 0.0)) return plan;
+  CostMapOptions relaxed = options_.cost_map;
+  relaxed.robot_radius_m = std::max(0.0, relaxed.robot_radius_m - options_.relaxed_clearance_m);
+  const CostMap relaxed_map = BuildCostMap(map_, relaxed, extra_obstacles);
+  plan = PlanPath(relaxed_map, pose_->translation(), target_->point, options_.planner);
+  if (!plan) return plan;
+  plan->points = SmoothPath(relaxed_map, plan->points, options_.smoother);
+  relaxed_path_ = true;
+  return plan;
 }
 
 double Navigator::RemainingPathLength() const {
@@ -289,7 +306,8 @@ void Navigator::FollowPath(double time_s, NavOutput* out) {
   } else {
     blocked_since_s_ = -1.0;
     blocked_replans_ = 0;
-    FillStatus(NavState::kOperation, "following", &out->status);
+    FillStatus(NavState::kOperation, relaxed_path_ ? "following (relaxed clearance)" : "following",
+               &out->status);
   }
 }
 

@@ -29,6 +29,11 @@ struct NavigatorOptions {
   double progress_timeout_s = 25.0;
   double progress_step_m = 0.3;
   int max_plan_failures = 3;
+  // When no path fits the robot's disc, the planner tries once more with the disc this much
+  // smaller: a real map's walls are a cell or two thicker than the walls, and its speckle
+  // narrows passages the robot passes in fact. Contact is the local controller's to avoid,
+  // and no progress still gives up. 0: no second attempt.
+  double relaxed_clearance_m = 0.05;
   // Blocked this long (no free forward arc), the robot replans with the scan's points
   // as obstacles, so that the new path goes around a robot or anything the map lacks.
   double blocked_replan_s = 1.5;
@@ -127,6 +132,10 @@ class Navigator {
   };
   bool ReachedWithoutMoving() const;
   bool Replan(double time_s, bool with_scan_obstacles);
+  // A path on `map`, or else on the same map with relaxed clearance; smoothed on the map
+  // that gave it.
+  std::optional<GridPath> PlanOn(const CostMap& map,
+                                 const std::vector<Eigen::Vector2d>& extra_obstacles);
   double RemainingPathLength() const;
   void FinishTarget(TargetOutcome outcome);
   // The stages of Step, in order.
@@ -163,6 +172,7 @@ class Navigator {
   std::vector<Eigen::Vector2d> path_;
   double last_plan_time_s_ = -1e9;
   int plan_failures_ = 0;
+  bool relaxed_path_ = false;  // the path came from the relaxed-clearance attempt
   double best_drest_ = 0.0;
   double last_progress_time_s_ = 0.0;
   double blocked_since_s_ = -1.0;

@@ -16,6 +16,7 @@ NavProcessOptions ReadNavOptions(Section& section) {
   section.OptionalPositive("progress_timeout", &n.progress_timeout_s, "s");
   section.OptionalPositive("progress_step", &n.progress_step_m, "m");
   section.OptionalCount("max_plan_failures", &n.max_plan_failures, 1);
+  section.OptionalNonNegative("relaxed_clearance", &n.relaxed_clearance_m, "m");
   section.OptionalPositive("replan_period", &n.replan_period_s, "s");
   section.OptionalPositive("blocked_replan", &n.blocked_replan_s, "s");
   section.OptionalPositive("scan_obstacle_range", &n.scan_obstacle_range_m, "m");

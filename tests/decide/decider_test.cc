@@ -61,6 +61,32 @@ TEST_CASE("decider sends a lone robot to the frontier of its own map", "[decide]
   CHECK_FALSE(round.finished);
 }
 
+TEST_CASE("decider sends a robot through a door only relaxed clearance passes", "[decide]") {
+  // The door narrowed to 8 cells (0.40 m): wider than the disc, but the planner's lethal band
+  // (0.177 m plus half a cell from the jambs' centres) closes it.
+  OccupancyGrid room = RoomWithDoor();
+  for (int x = 40; x < 52; ++x) room.at(x, 41) = x >= 42 && x < 50 ? kCellFree : kCellOccupied;
+  for (const double relaxed : {0.05, 0.0}) {
+    DeciderOptions options = FastEnd();
+    options.relaxed_clearance_m = relaxed;
+    Decider decider({"Jade"}, options);
+    decider.ReportPose("Jade", Rigid2(0.5, 0.5, 0.0), 0.0);
+    decider.ReportStatus("Jade", Report(NavState::kStopped), 0.0);
+    const RoundResult round = decider.Decide(0.0, {{"Jade", room, {{"Jade", Rigid2::Identity()}}}});
+    INFO("relaxed clearance " << relaxed);
+    const TargetCommand* cmd = CommandFor(round, "Jade");
+    if (relaxed > 0.0) {
+      CHECK(round.num_frontiers == 1);
+      REQUIRE(cmd);
+      CHECK_FALSE(cmd->cancel);
+      CHECK(cmd->point.x() == Approx(2.3).margin(0.06));
+    } else {
+      CHECK(round.num_frontiers == 0);
+      CHECK((cmd == nullptr || cmd->cancel));
+    }
+  }
+}
+
 TEST_CASE("decider converts a merged group's target into the robot's own map frame", "[decide]") {
   Decider decider({"Jade", "Luna"}, FastEnd());
   // Luna's map frame sits rotated by 90 degrees at (3, 0) in the group frame; Luna stands at

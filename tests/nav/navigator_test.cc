@@ -201,6 +201,41 @@ TEST_CASE("nav navigator gives up on a target with no path", "[nav]") {
   CHECK(run.time_s < 10.0);
 }
 
+// The wall at x = 2 m sealed but for a door of 8 cells (0.40 m): wider than the disc (0.354 m),
+// but its middle is 0.20 m from the jambs' cell centres, below the lethal 0.177 + half a cell.
+OccupancyGrid RoomWithNarrowDoor() {
+  OccupancyGrid world = RoomWithWall();
+  for (int y = 0; y < 60; ++y) world.at(40, y) = y >= 25 && y < 33 ? kCellFree : kCellOccupied;
+  return world;
+}
+
+TEST_CASE("nav navigator plans through a door only relaxed clearance passes", "[nav]") {
+  const OccupancyGrid world = RoomWithNarrowDoor();
+  REQUIRE_FALSE(PlanPath(BuildCostMap(world, CostMapOptions{}), {0.8, 1.4}, {3.2, 1.4}));
+  for (const double relaxed : {0.05, 0.0}) {
+    NavigatorOptions options;
+    options.relaxed_clearance_m = relaxed;
+    Navigator nav(options);
+    nav.UpdateMap(world);
+    nav.SetTarget(9, {3.2, 1.4}, 0.0);
+    const Rigid2 pose(0.8, 1.4, 0.0);
+    NavStatus status;
+    for (double t = 0.0; t < 8.0; t += 0.1) {
+      nav.UpdatePose(pose, t);
+      nav.UpdateScan(testing::ScanFromGrid(world, {pose.x(), pose.y(), pose.angle()}), t);
+      status = nav.Step(t).status;
+      if (status.state != NavState::kPause) break;
+    }
+    INFO("relaxed clearance " << relaxed);
+    if (relaxed > 0.0) {
+      CHECK(status.state == NavState::kOperation);
+      CHECK(status.detail == "following (relaxed clearance)");
+    } else {
+      CHECK(status.outcome == TargetOutcome::kGaveUpNoPath);
+    }
+  }
+}
+
 TEST_CASE("nav navigator gives up after its progress timeout when held back", "[nav]") {
   const OccupancyGrid world = RoomWithWall();
   NavigatorOptions options;
