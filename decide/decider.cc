@@ -81,6 +81,7 @@ struct Decider::GroupWork {
   int num_candidates = 0;
   OccupancyGrid grid;  // the group's map with the robots' footprints cleared
   nav::CostMap cost_map;
+  bool relaxed = false;  // cost_map has relaxed clearance already: no frontier fitted the disc
   std::vector<std::vector<std::string>> barred;  // per candidate: robots held back from it
 };
 
@@ -143,7 +144,7 @@ std::vector<Decider::GroupWork> Decider::BuildViews(double time_s,
   std::vector<GroupWork> work;
   for (const MapGroup& group : groups) {
     if (group.grid.empty()) continue;
-    GroupWork w{&group, {}, 0, 0, {}, {}, {}};
+    GroupWork w{&group, {}, 0, 0, {}, {}, false, {}};
     for (const GroupMember& member : group.members) {
       auto it = records_.find(member.robot);
       if (it == records_.end()) continue;
@@ -224,6 +225,7 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
   if (found.empty() && options_.relaxed_clearance_m > 0.0) {
     // None fits the disc: the navigators' relaxed clearance may still get there.
     w->cost_map = nav::BuildCostMap(grid, RelaxedCostMapOptions());
+    w->relaxed = true;
     found = FindFrontiers(grid, seeds, options_.frontiers, &w->cost_map);
   }
   std::vector<Frontier> frontiers =
@@ -248,9 +250,7 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
 }
 
 nav::CostMapOptions Decider::RelaxedCostMapOptions() const {
-  nav::CostMapOptions relaxed = options_.cost_map;
-  relaxed.robot_radius_m = std::max(0.0, relaxed.robot_radius_m - options_.relaxed_clearance_m);
-  return relaxed;
+  return nav::WithRelaxedClearance(options_.cost_map, options_.relaxed_clearance_m);
 }
 
 std::vector<bool> Decider::FillPathCosts(const std::vector<GroupWork>& work,
@@ -275,7 +275,7 @@ std::vector<bool> Decider::FillPathCosts(const std::vector<GroupWork>& work,
       const bool reaches_none = std::none_of(targets.begin(), targets.end(), [&](const auto& t) {
         return std::isfinite(field.At(t));
       });
-      if (reaches_none && !targets.empty() && options_.relaxed_clearance_m > 0.0) {
+      if (reaches_none && !targets.empty() && !w.relaxed && options_.relaxed_clearance_m > 0.0) {
         if (!relaxed) relaxed = nav::BuildCostMap(w.grid, RelaxedCostMapOptions());
         field = nav::ComputeDistanceField(*relaxed, robot.position, wavefront, &targets);
       }

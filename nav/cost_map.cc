@@ -72,6 +72,12 @@ std::vector<float> SquaredDistanceTransform(const std::vector<uint8_t>& is_sourc
   return out;
 }
 
+CostMapOptions WithRelaxedClearance(const CostMapOptions& options, double relaxation_m) {
+  CostMapOptions relaxed = options;
+  relaxed.robot_radius_m = std::max(0.0, options.robot_radius_m - relaxation_m);
+  return relaxed;
+}
+
 CostMap BuildCostMap(const OccupancyGrid& grid, const CostMapOptions& options,
                      const std::vector<Eigen::Vector2d>& extra_obstacles) {
   CostMap map;

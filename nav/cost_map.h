@@ -44,6 +44,10 @@ struct CostMap {
 std::vector<float> SquaredDistanceTransform(const std::vector<uint8_t>& is_source, int width,
                                             int height);
 
+// The same options with the robot's disc `relaxation_m` smaller (never below 0): the second
+// attempt of a planner when nothing fits the disc.
+CostMapOptions WithRelaxedClearance(const CostMapOptions& options, double relaxation_m);
+
 // Builds the cost map of `grid`. `extra_obstacles` (points in the grid's frame, e.g. laser
 // returns of things the map does not have yet, like other robots) are treated as occupied.
 CostMap BuildCostMap(const OccupancyGrid& grid, const CostMapOptions& options,

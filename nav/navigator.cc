@@ -150,9 +150,8 @@ std::optional<GridPath> Navigator::PlanOn(const CostMap& map,
     return plan;
   }
   if (!(options_.relaxed_clearance_m > 0.0)) return plan;
-  CostMapOptions relaxed = options_.cost_map;
-  relaxed.robot_radius_m = std::max(0.0, relaxed.robot_radius_m - options_.relaxed_clearance_m);
-  const CostMap relaxed_map = BuildCostMap(map_, relaxed, extra_obstacles);
+  const CostMap relaxed_map = BuildCostMap(
+      map_, WithRelaxedClearance(options_.cost_map, options_.relaxed_clearance_m), extra_obstacles);
   plan = PlanPath(relaxed_map, pose_->translation(), target_->point, options_.planner);
   if (!plan) return plan;
   plan->points = SmoothPath(relaxed_map, plan->points, options_.smoother);

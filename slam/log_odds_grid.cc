@@ -58,10 +58,7 @@ LogOddsGrid::Window LogOddsGrid::GrownWindow(const Window& current, int x0, int 
 void LogOddsGrid::GrowToContain(int x0, int y0, int x1, int y1, int margin) {
   const Window old_window = width_ > 0 ? window() : Window{};
   const Window grown = GrownWindow(old_window, x0, y0, x1, y1, margin);
-  if (!old_window.empty() && grown.min_x == old_window.min_x && grown.min_y == old_window.min_y &&
-      grown.max_x == old_window.max_x && grown.max_y == old_window.max_y) {
-    return;
-  }
+  if (!old_window.empty() && grown == old_window) return;
   const int new_width = grown.max_x - grown.min_x + 1;
   const int new_height = grown.max_y - grown.min_y + 1;
   const size_t count = static_cast<size_t>(new_width) * new_height;

@@ -65,6 +65,9 @@ class LogOddsGrid {
     bool Contains(int x, int y) const {
       return x >= min_x && y >= min_y && x <= max_x && y <= max_y;
     }
+    bool operator==(const Window& o) const {
+      return min_x == o.min_x && min_y == o.min_y && max_x == o.max_x && max_y == o.max_y;
+    }
   };
   Window window() const { return {min_x_, min_y_, min_x_ + width_ - 1, min_y_ + height_ - 1}; }
   // The window GrowToContain leaves when `current` must hold [x0, x1] x [y0, y1]: a pure
