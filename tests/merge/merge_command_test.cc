@@ -1,5 +1,6 @@
 // Runs the standalone `mrslam-merge-tool` (the same code as `mrslam merge`) on files.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -36,7 +37,18 @@ Run RunTool(const std::string& args) {
 }
 
 fs::path TempDir() {
-  const fs::path dir = fs::temp_directory_path() / "mrslam_merge_command_test";
+  // One folder per process: ctest runs the cases side by side, and a case reading a PNG that
+  // another is still writing fails (libpng "Read Error").
+  const fs::path dir =
+      fs::temp_directory_path() / ("mrslam_merge_command_test_" + std::to_string(getpid()));
+  // Removed when the process ends, so that per-process folders do not pile up.
+  static const struct Remover {
+    fs::path path;
+    ~Remover() {
+      std::error_code error;
+      fs::remove_all(path, error);
+    }
+  } remover{dir};
   fs::create_directories(dir);
   return dir;
 }
