@@ -5,6 +5,23 @@
 #include <optional>
 
 namespace mrslam::decide {
+
+const char* LeftReasonName(LeftReason reason) {
+  switch (reason) {
+    case LeftReason::kGaveUpNoPath:
+      return "gave_up_no_path";
+    case LeftReason::kGaveUpNoProgress:
+      return "gave_up_no_progress";
+    case LeftReason::kUnobservable:
+      return "unobservable";
+    case LeftReason::kNoPath:
+      return "no_path";
+    case LeftReason::kTooNarrow:
+      return "too_narrow";
+  }
+  return "unknown";
+}
+
 Decider::Decider(std::vector<std::string> robots, const DeciderOptions& options)
     : robots_(std::move(robots)), options_(options), monitor_(options.end) {
   for (const std::string& r : robots_) records_[r];
@@ -33,8 +50,7 @@ void Decider::ReportStatus(const std::string& robot, const RobotReport& report, 
       case nav::TargetOutcome::kReached:
       case nav::TargetOutcome::kGaveUpNoPath:
       case nav::TargetOutcome::kGaveUpNoProgress:
-        dropped_.push_back(
-            {robot, record.order_point, time_s, report.outcome == nav::TargetOutcome::kReached});
+        dropped_.push_back({robot, record.order_point, time_s, report.outcome});
         record.has_order = false;
         break;
       case nav::TargetOutcome::kCancelled:
@@ -63,8 +79,7 @@ void Decider::LearnFromFirstStatus(const std::string& robot, const RobotReport& 
     record->adopted_until_s = time_s + options_.adopt_grace_s;
   } else if (!report.has_target &&
              (report.outcome == nav::TargetOutcome::kReached || nav::GaveUp(report.outcome))) {
-    dropped_.push_back(
-        {robot, report.target, time_s, report.outcome == nav::TargetOutcome::kReached});
+    dropped_.push_back({robot, report.target, time_s, report.outcome});
   }
 }
 
@@ -171,40 +186,49 @@ std::vector<Decider::Blocked> Decider::BlockedPoints(const MapGroup& group, doub
     const GroupMember* member = group.Find(d.robot);
     if (member == nullptr) continue;
     const Eigen::Vector2d p = member->map_to_group * d.point;
-    if (d.reached) {
-      if (time_s - d.time_s >= options_.revisit_grace_s) blocked.push_back({p, ""});
+    if (d.reached()) {
+      if (time_s - d.time_s >= options_.revisit_grace_s) {
+        blocked.push_back({p, "", LeftReason::kUnobservable});
+      }
       continue;
     }
     int strikes = 0;
     for (const DroppedTarget& e : dropped_) {
       const GroupMember* other = group.Find(e.robot);
-      if (e.reached || other == nullptr) continue;
+      if (e.reached() || other == nullptr) continue;
       if ((other->map_to_group * e.point - p).norm() <= options_.blacklist_radius_m) ++strikes;
     }
+    const LeftReason reason = d.outcome == nav::TargetOutcome::kGaveUpNoPath
+                                  ? LeftReason::kGaveUpNoPath
+                                  : LeftReason::kGaveUpNoProgress;
     if (strikes >= 2) {
-      blocked.push_back({p, ""});
+      blocked.push_back({p, "", reason});
     } else if (time_s - d.time_s < options_.blacklist_ttl_s) {
-      blocked.push_back({p, d.robot});
+      blocked.push_back({p, d.robot, reason});
     }
   }
   return blocked;
 }
 
-// Drops the frontiers blocked for everyone; `barred` gets, per kept frontier, the robots held
-// back from it.
-std::vector<Frontier> Decider::DropBlacklisted(
-    std::vector<Frontier> frontiers, const std::vector<Blocked>& blocked,
-    std::vector<std::vector<std::string>>* barred) const {
+// Drops the frontiers blocked for everyone into `left`, with the latest such block's reason;
+// `barred` gets, per kept frontier, the robots held back from it.
+std::vector<Frontier> Decider::DropBlacklisted(std::vector<Frontier> frontiers,
+                                               const std::vector<Blocked>& blocked,
+                                               std::vector<std::vector<std::string>>* barred,
+                                               std::vector<LeftFrontier>* left) const {
   std::vector<Frontier> kept;
   for (Frontier& f : frontiers) {
-    bool permanent = false;
+    const Blocked* permanent = nullptr;
     std::vector<std::string> robots;
     for (const Blocked& b : blocked) {
       if ((f.target - b.point).norm() > options_.blacklist_radius_m) continue;
-      if (b.robot.empty()) permanent = true;
+      if (b.robot.empty()) permanent = &b;  // the latest: dropped_ is in time order
       robots.push_back(b.robot);
     }
-    if (permanent) continue;
+    if (permanent != nullptr) {
+      left->push_back({std::move(f), permanent->reason});
+      continue;
+    }
     kept.push_back(std::move(f));
     barred->push_back(std::move(robots));
   }
@@ -228,8 +252,14 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
     w->relaxed = true;
     found = FindFrontiers(grid, seeds, options_.frontiers, &w->cost_map);
   }
+  const std::vector<Blocked> blocked = BlockedPoints(group, time_s);
+  GroupFrontiers published{group.name, {}, {}};
   std::vector<Frontier> frontiers =
-      DropBlacklisted(std::move(found), BlockedPoints(group, time_s), &w->barred);
+      DropBlacklisted(std::move(found), blocked, &w->barred, &published.left);
+  if (frontiers.empty()) {
+    std::vector<LeftFrontier> narrow = NarrowFrontiers(*w, seeds, blocked, published.left);
+    for (LeftFrontier& f : narrow) published.left.push_back(std::move(f));
+  }
   w->first_candidate = static_cast<int>(input->candidates.size());
   for (const Frontier& f : frontiers) {
     Candidate c;
@@ -243,10 +273,59 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
     input->candidates.push_back(std::move(c));
   }
   w->num_candidates = static_cast<int>(frontiers.size());
-  result->frontiers.push_back({group.name, std::move(frontiers)});
+  published.frontiers = std::move(frontiers);
+  result->frontiers.push_back(std::move(published));
   const CellCounts counts = CountCells(group.grid);
   result->known_area_m2 += static_cast<double>(counts.free + counts.occupied) *
                            group.grid.resolution() * group.grid.resolution();
+}
+
+std::vector<LeftFrontier> Decider::NarrowFrontiers(const GroupWork& w,
+                                                   const std::vector<Eigen::Vector2d>& seeds,
+                                                   const std::vector<Blocked>& blocked,
+                                                   const std::vector<LeftFrontier>& known) const {
+  // The search through every free cell finds the clusters the disc search found again:
+  // those already known keep their reason.
+  const int width = w.grid.width();
+  std::vector<bool> known_cell(static_cast<size_t>(width) * w.grid.height(), false);
+  for (const LeftFrontier& f : known) {
+    for (const Eigen::Vector2i& c : f.frontier.cells) known_cell[c.y() * width + c.x()] = true;
+  }
+  std::vector<Frontier> fresh;
+  for (Frontier& f : FindFrontiers(w.grid, seeds, options_.frontiers)) {
+    const bool seen = std::any_of(f.cells.begin(), f.cells.end(), [&](const Eigen::Vector2i& c) {
+      return known_cell[c.y() * width + c.x()];
+    });
+    if (!seen) fresh.push_back(std::move(f));
+  }
+  std::vector<LeftFrontier> left;
+  std::vector<std::vector<std::string>> barred;
+  for (Frontier& f : DropBlacklisted(std::move(fresh), blocked, &barred, &left)) {
+    left.push_back({std::move(f), LeftReason::kTooNarrow});
+  }
+  return left;
+}
+
+void Decider::LeaveUnreached(const std::vector<GroupWork>& work, const DecisionInput& input,
+                             const std::vector<bool>& held_back, RoundResult* result) const {
+  for (size_t g = 0; g < work.size(); ++g) {
+    const GroupWork& w = work[g];
+    GroupFrontiers& published = result->frontiers[g];
+    std::vector<Frontier> offered;
+    for (int i = 0; i < w.num_candidates; ++i) {
+      const int c = w.first_candidate + i;
+      bool reached = held_back[c];
+      for (size_t v = 0; v < input.robots.size() && !reached; ++v) {
+        reached = std::isfinite(input.cost[v][c]);
+      }
+      if (reached) {
+        offered.push_back(std::move(published.frontiers[i]));
+      } else {
+        published.left.push_back({std::move(published.frontiers[i]), LeftReason::kNoPath});
+      }
+    }
+    published.frontiers = std::move(offered);
+  }
 }
 
 nav::CostMapOptions Decider::RelaxedCostMapOptions() const {
@@ -357,12 +436,9 @@ RoundResult Decider::Decide(double time_s, const std::vector<MapGroup>& groups) 
   for (GroupWork& w : work) AddGroupFrontiers(time_s, &w, &input, &result);
   result.num_groups = static_cast<int>(work.size());
   const std::vector<bool> held_back = FillPathCosts(work, &input);
-  for (int c = 0; c < static_cast<int>(input.candidates.size()); ++c) {
-    bool reachable = held_back[c];
-    for (size_t v = 0; v < input.robots.size() && !reachable; ++v) {
-      reachable = std::isfinite(input.cost[v][c]);
-    }
-    if (reachable) ++summary.reachable_frontiers;
+  LeaveUnreached(work, input, held_back, &result);
+  for (const GroupFrontiers& g : result.frontiers) {
+    summary.reachable_frontiers += static_cast<int>(g.frontiers.size());
   }
   result.num_frontiers = summary.reachable_frontiers;
 

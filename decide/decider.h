@@ -75,9 +75,29 @@ struct TargetCommand {
   Branch branch = Branch::kNoFrontier;
 };
 
+// Why a frontier that is still in the map is offered to no robot.
+enum class LeftReason {
+  kGaveUpNoPath,      // given up twice (by any robots): the navigator found no path
+  kGaveUpNoProgress,  // given up twice: the robot made no progress towards it
+  kUnobservable,      // reached, and still a frontier revisit_grace_s later
+  kNoPath,            // found, but no live robot's wavefront reaches its target
+  kTooNarrow,         // its free space joins a robot's only through gaps the disc does not fit,
+                      // even with relaxed clearance
+};
+const char* LeftReasonName(LeftReason reason);  // "gave_up_no_path", ..., "too_narrow"
+
+struct LeftFrontier {
+  Frontier frontier;
+  LeftReason reason = LeftReason::kNoPath;
+};
+
 struct GroupFrontiers {
   std::string group;
-  std::vector<Frontier> frontiers;  // group frame; blacklisted ones removed
+  std::vector<Frontier> frontiers;  // group frame: the ones offered (held-back ones included)
+  // Group frame: the ones no robot is sent to, and why. Frontiers too narrow for the disc are
+  // only looked for in a round where the group has no other frontier (the end is near), so
+  // that a round costs no second search while there is work.
+  std::vector<LeftFrontier> left;
 };
 
 struct RoundResult {
@@ -132,11 +152,13 @@ class Decider {
     std::string robot;
     Eigen::Vector2d point;  // the robot's own map frame
     double time_s;
-    bool reached;
+    nav::TargetOutcome outcome;  // reached or given up
+    bool reached() const { return outcome == nav::TargetOutcome::kReached; }
   };
   struct Blocked {
     Eigen::Vector2d point;
     std::string robot;  // empty: for everyone, for good
+    LeftReason reason;  // why, when it is for good
   };
   struct GroupWork;
   bool IsFailed(const RobotRecord& record, double time_s) const;
@@ -153,7 +175,19 @@ class Decider {
   std::vector<Blocked> BlockedPoints(const MapGroup& group, double time_s) const;
   std::vector<Frontier> DropBlacklisted(std::vector<Frontier> frontiers,
                                         const std::vector<Blocked>& blocked,
-                                        std::vector<std::vector<std::string>>* barred) const;
+                                        std::vector<std::vector<std::string>>* barred,
+                                        std::vector<LeftFrontier>* left) const;
+  // The frontiers of a group none of whose frontiers fits its robots' discs: found through
+  // every free cell instead, each left as too narrow (or as given up, where blacklisted);
+  // clusters that share a cell with one already `known` are skipped.
+  std::vector<LeftFrontier> NarrowFrontiers(const GroupWork& w,
+                                            const std::vector<Eigen::Vector2d>& seeds,
+                                            const std::vector<Blocked>& blocked,
+                                            const std::vector<LeftFrontier>& known) const;
+  // Moves the candidates that no live robot reaches, and that are not held back from one that
+  // does, from the offered frontiers to the left ones.
+  void LeaveUnreached(const std::vector<GroupWork>& work, const DecisionInput& input,
+                      const std::vector<bool>& held_back, RoundResult* result) const;
   void AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* input,
                          RoundResult* result) const;
   // The cost map options with the disc shrunk by relaxed_clearance_m.

@@ -135,6 +135,25 @@ void WriteRobotTable(const nlohmann::json& report, std::ostream& md) {
   }
 }
 
+// The frontiers of decide's last round that no robot was sent to, with why (decide/README.md).
+void WriteFrontiersLeft(const nlohmann::json& report, std::ostream& md) {
+  const nlohmann::json frontiers = report.value("frontiers_at_end", nlohmann::json::object());
+  if (!frontiers.is_object() || !frontiers.contains("left")) return;
+  md << "## Frontiers at the end\n\n"
+     << "Decide's last round (t = " << Number(Field(frontiers, "time_s"), 1, " s") << ") offered "
+     << frontiers.value("offered", 0) << " frontier(s) and left " << frontiers.value("left", 0)
+     << ", drawn as crossed rings in final.png.\n\n";
+  const nlohmann::json items = frontiers.value("left_items", nlohmann::json::array());
+  if (items.empty()) return;
+  md << "| map | why | size | world x, y |\n|---|---|---|---|\n";
+  for (const auto& f : items) {
+    md << "| " << f.value("map", "?") << " | " << f.value("reason", "?") << " | "
+       << Number(Field(f, "size_m"), 2, " m") << " | " << Number(Field(f, "world_x"), 2) << ", "
+       << Number(Field(f, "world_y"), 2) << " |\n";
+  }
+  md << "\n";
+}
+
 void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   namespace fs = std::filesystem;
   const bool have_plot = WriteCoveragePlot(report, (fs::path(dir) / "coverage.png").string());
@@ -176,6 +195,7 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
      << messages.value("wrong_robot", 0) << " |\n\n";
   WriteRobotTable(report, md);
   md << "\n";
+  WriteFrontiersLeft(report, md);
   if (have_plot) md << "## Coverage over time\n\n![coverage](coverage.png)\n\n";
   WriteCpuTable(report, md);
   md << "The coverage series is also in `coverage.csv` (t_s, then the team's and each robot's "

@@ -763,6 +763,7 @@ nlohmann::json BuildReport(const RunArgs& args, const RunPlan& plan, const RunOu
   report["robots"] = RobotReports(plan, sim_summary, heard);
   AddTeamTotals(&report);
   report["stuck_near_start"] = heard["stuck_near_start"];
+  report["frontiers_at_end"] = heard["frontiers_at_end"];
   report["channels"] = heard["channels"];
   report["foreign_messages"] = heard["foreign_messages"];
   if (!args.log_path.empty()) {

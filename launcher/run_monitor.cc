@@ -10,6 +10,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <mrslam/exploration_status_t.hpp>
 #include <mrslam/fault_t.hpp>
+#include <mrslam/frontier_set_t.hpp>
 #include <mrslam/map_transform_set_t.hpp>
 #include <mrslam/merge_attempt_t.hpp>
 #include <mrslam/occupancy_grid_t.hpp>
@@ -281,6 +282,7 @@ void RunMonitor::SubscribeTeamChannels() {
           auto it = tracks_.find(t.robot);
           if (it == tracks_.end()) continue;
           it->second.merged = t.valid;
+          it->second.group = t.group;
           it->second.to_global = Rigid2(t.x, t.y, t.theta);
           it->second.similarity = t.similarity;
         }
@@ -297,6 +299,22 @@ void RunMonitor::SubscribeTeamChannels() {
       lcmio::kExplorationStatusChannel, [this](const mrslam::exploration_status_t& status) {
         if (status.finished) exploration_finished_ = true;
       });
+  node_->SubscribeUnheld<mrslam::frontier_set_t>(
+      lcmio::kFrontiersChannel, [this](const mrslam::frontier_set_t& msg) { KeepFrontiers(msg); });
+}
+
+void RunMonitor::KeepFrontiers(const mrslam::frontier_set_t& msg) {
+  FrontierSet set;
+  set.utime = msg.utime;
+  set.offered = static_cast<int>(msg.xs.size());
+  const size_t n = std::min(
+      {msg.left_xs.size(), msg.left_ys.size(), msg.left_sizes.size(), msg.left_reasons.size()});
+  for (size_t i = 0; i < n; ++i) {
+    set.left.push_back(
+        {Eigen::Vector2d(msg.left_xs[i], msg.left_ys[i]), msg.left_sizes[i], msg.left_reasons[i]});
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  frontier_sets_[msg.map] = std::move(set);
 }
 
 void RunMonitor::SubscribeRobotChannels(const std::string& robot) {
@@ -587,6 +605,59 @@ nlohmann::json RunMonitor::AddPlacementsAndMerge(nlohmann::json* json) const {
           {"wrong_at_end", wrong_now}};
 }
 
+// A group's global frame is the map frame of the member placed with the identity (the
+// merger's reference); failing that, of the member placed closest to it.
+Rigid2 RunMonitor::WorldFromMap(const std::string& map) const {
+  const auto robot = std::find(robots_.begin(), robots_.end(), map);
+  if (robot != robots_.end()) return config_.starts[robot - robots_.begin()];
+  double best = 1e300;
+  Rigid2 world = Rigid2::Identity();
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    const RobotTrack& t = tracks_.at(robots_[i]);
+    if (!t.merged || t.group != map) continue;
+    const double offset = t.to_global.translation().norm() + std::abs(t.to_global.angle());
+    if (offset < best) {
+      best = offset;
+      world = config_.starts[i] * t.to_global.inverse();
+    }
+  }
+  return world;
+}
+
+nlohmann::json RunMonitor::FrontiersJson() const {
+  int64_t newest = 0;
+  for (const auto& [map, set] : frontier_sets_) newest = std::max(newest, set.utime);
+  int offered = 0;
+  nlohmann::json by_reason = nlohmann::json::object();
+  nlohmann::json items = nlohmann::json::array();
+  double resolution = 0.0;  // the maps' (the robots' SLAM maps share one resolution)
+  for (const auto& [robot, track] : tracks_) {
+    if (track.has_map) resolution = track.map.resolution();
+  }
+  for (const auto& [map, set] : frontier_sets_) {
+    if (set.utime != newest) continue;  // a robot alone before it merged: an older round
+    offered += set.offered;
+    const Rigid2 world = WorldFromMap(map);
+    for (const LeftFrontier& f : set.left) {
+      const Eigen::Vector2d w = world * f.position;
+      by_reason[f.reason] = by_reason.value(f.reason, 0) + 1;
+      items.push_back({{"map", map},
+                       {"reason", f.reason},
+                       {"cells", f.cells},
+                       {"size_m", f.cells * resolution},
+                       {"x", f.position.x()},
+                       {"y", f.position.y()},
+                       {"world_x", w.x()},
+                       {"world_y", w.y()}});
+    }
+  }
+  return {{"offered", offered},
+          {"left", items.size()},
+          {"left_by_reason", by_reason},
+          {"left_items", items},
+          {"time_s", newest * 1e-6}};
+}
+
 nlohmann::json RunMonitor::MessagesJson() const {
   uint64_t dropped = 0, recovered = 0;
   nlohmann::json by_channel = nlohmann::json::object();
@@ -634,6 +705,7 @@ nlohmann::json RunMonitor::Summary(double sim_seconds) {
   // Coverage, T90 and reconstruction error, from the final sample and the series.
   if (evaluator_ && !coverage_.empty()) AddCoverage(&json);
   json["merge"] = AddPlacementsAndMerge(&json);
+  json["frontiers_at_end"] = FrontiersJson();
   json["foreign_messages"] = node_->counters().foreign_run;
   json["messages"] = MessagesJson();
   json["faults"] = fault_events_;

@@ -1,12 +1,14 @@
 #ifndef MRSLAM_LAUNCHER_RUN_MONITOR_H_
 #define MRSLAM_LAUNCHER_RUN_MONITOR_H_
 
+#include <Eigen/Core>
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mrslam/fault_t.hpp>
+#include <mrslam/frontier_set_t.hpp>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -74,6 +76,7 @@ class RunMonitor {
     OccupancyGrid map;  // latest own map, in its map frame
     bool has_map = false;
     bool merged = false;  // placed in the global map
+    std::string group;    // its group in the latest transforms
     Rigid2 to_global;
     double similarity = 0.0;
     PlacementError placement;             // now; negative while not merged
@@ -150,6 +153,11 @@ class RunMonitor {
   // Adds each robot's placement errors to summary and returns the merge figures.
   nlohmann::json AddPlacementsAndMerge(nlohmann::json* summary) const;
   nlohmann::json MessagesJson() const;
+  // The frontiers of decide's latest round: how many are still offered, and every one left
+  // (no robot sent there) with its reason, in its map's frame and in the world.
+  nlohmann::json FrontiersJson() const;
+  void KeepFrontiers(const mrslam::frontier_set_t& msg);  // takes the lock
+  Rigid2 WorldFromMap(const std::string& map) const;      // a robot's map, or a group's
 
   std::unique_ptr<lcmio::Node> node_;
   std::unique_ptr<lcm::LogFile> log_;
@@ -160,6 +168,18 @@ class RunMonitor {
   OccupancyGrid merged_map_;
   bool has_merged_map_ = false;
   std::string merged_group_;
+  // decide's frontier sets (FRONTIERS) of its latest round, by map; guarded by mutex_.
+  struct LeftFrontier {
+    Eigen::Vector2d position;  // in the map's frame
+    int cells = 0;
+    std::string reason;
+  };
+  struct FrontierSet {
+    int64_t utime = 0;
+    int offered = 0;
+    std::vector<LeftFrontier> left;
+  };
+  std::map<std::string, FrontierSet> frontier_sets_;
   std::vector<CoverageSample> coverage_;
   double next_coverage_s_ = 0.0;
   std::vector<double> merge_times_ms_;

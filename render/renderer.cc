@@ -184,6 +184,26 @@ void DrawTrailPathAndTarget(const RobotView& robot, const RendererOptions& optio
   }
 }
 
+// Live frontiers as discs, under the robots; frontiers left as crossed rings.
+void DrawFrontiers(const Scene& scene, double m_per_px) {
+  for (const PointMark& f : scene.frontiers) {
+    SetColor(f.color, 0.8);
+    Disc(f.position, std::max(0.5 * f.size_m, 2.0 * m_per_px));
+  }
+  // Frontiers left are crossed rings, so that they read apart from live ones without colour.
+  glLineWidth(2.0f);
+  for (const PointMark& f : scene.left_frontiers) {
+    SetColor(f.color);
+    const double r = std::max(0.5 * f.size_m, 4.0 * m_per_px);
+    Ring(f.position, r);
+    const Eigen::Vector2d d = Eigen::Vector2d(r, r) * M_SQRT1_2;
+    const Eigen::Vector2d e(d.x(), -d.y());
+    Polyline({f.position - d, f.position + d});
+    Polyline({f.position - e, f.position + e});
+  }
+  glLineWidth(1.0f);
+}
+
 // The robot as a disc with an outline and a heading mark, at least a few pixels wide so that
 // small robots on big maps stay visible.
 void DrawRobot(const RobotView& robot, double m_per_px) {
@@ -324,11 +344,7 @@ cv::Mat Renderer::Render(const Scene& scene) {
     glPopMatrix();
   }
 
-  // Frontiers under the robots.
-  for (const PointMark& f : scene.frontiers) {
-    SetColor(f.color, 0.8);
-    Disc(f.position, std::max(0.5 * f.size_m, 2.0 * m_per_px));
-  }
+  DrawFrontiers(scene, m_per_px);
 
   // Laser rays, trails and paths, then targets, then the robots on top.
   for (const RobotView& robot : scene.robots) {

@@ -35,6 +35,7 @@ inline constexpr Color kMergedFreeColor{150, 200, 255, 255};   // alpha from the
 inline constexpr Color kMergedOccupiedColor{0, 40, 140, 255};
 inline constexpr Color kRayMissColor{150, 150, 150, 255};
 inline constexpr Color kFrontierColor{255, 0, 200, 255};
+inline constexpr Color kLeftFrontierColor{230, 120, 0, 255};  // frontiers left: no robot goes
 inline constexpr Color kHeaderColor{250, 250, 250, 255};
 
 // Draws Scenes over one floor plan offscreen with OSMesa (software OpenGL: no display, no

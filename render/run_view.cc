@@ -87,17 +87,35 @@ void RunView::ClearTarget(const std::string& robot) {
   if (RobotTrack* track = Track(robot)) track->target_map.reset();
 }
 
+namespace {
+// A frontier of n cells spans about n cells; half that reads well as a marker.
+std::vector<double> MarkerSizes(size_t count, const std::vector<int>& sizes, double resolution) {
+  std::vector<double> sizes_m;
+  for (size_t i = 0; i < count; ++i) {
+    const int cells = i < sizes.size() ? sizes[i] : 1;
+    sizes_m.push_back(std::clamp(0.5 * cells * resolution, 0.12, 0.8));
+  }
+  return sizes_m;
+}
+}  // namespace
+
 void RunView::SetFrontiers(const std::string& map, const std::vector<Eigen::Vector2d>& centroids,
                            const std::vector<int>& sizes, double resolution, double t) {
   FrontierSet set;
   set.t = t;
   set.centroids = centroids;
-  for (size_t i = 0; i < centroids.size(); ++i) {
-    const int cells = i < sizes.size() ? sizes[i] : 1;
-    // A frontier of n cells spans about n cells; half that reads well as a marker.
-    set.sizes_m.push_back(std::clamp(0.5 * cells * resolution, 0.12, 0.8));
-  }
+  set.sizes_m = MarkerSizes(centroids.size(), sizes, resolution);
   frontiers_[map] = std::move(set);
+}
+
+void RunView::SetLeftFrontiers(const std::string& map,
+                               const std::vector<Eigen::Vector2d>& centroids,
+                               const std::vector<int>& sizes, double resolution) {
+  FrontierSet& set = frontiers_[map];
+  set.left_centroids = centroids;
+  // At least the robot's size, so that a left frontier stays visible next to a robot.
+  set.left_sizes_m = MarkerSizes(centroids.size(), sizes, resolution);
+  for (double& size : set.left_sizes_m) size = std::max(size, 2.0 * options_.robot_radius);
 }
 
 void RunView::SetMergedMap(OccupancyGrid grid, const std::string& owner) {
@@ -157,6 +175,13 @@ std::vector<std::string> RunView::HeaderLines(double t) const {
   char time[32];
   std::snprintf(time, sizeof(time), "t = %.1f s", t);
   first << time;
+  // Next to the time, where a long line is not cut: the second line ends in the last attempt.
+  Scene marks;
+  AddFrontierMarks(&marks);
+  if (!marks.left_frontiers.empty()) {
+    first << "   frontiers: " << marks.frontiers.size() << " live, " << marks.left_frontiers.size()
+          << " left (crossed rings)";
+  }
   for (const RunRobot& r : robots_) first << "   " << r.name << ": " << tracks_.at(r.name).state;
 
   std::ostringstream second;
@@ -175,6 +200,30 @@ std::vector<std::string> RunView::HeaderLines(double t) const {
          << merge_attempts_ << ", accepted " << merge_accepted_;
   if (!last_attempt_.empty()) second << "   last: " << last_attempt_;
   return {first.str(), second.str()};
+}
+
+// The frontier sets not older than the newest by frontier_max_age_s, placed in the world.
+void RunView::AddFrontierMarks(Scene* scene) const {
+  double newest = -1e300;
+  for (const auto& [map, set] : frontiers_) newest = std::max(newest, set.t);
+  for (const auto& [map, set] : frontiers_) {
+    if (set.t < newest - options_.frontier_max_age_s) continue;
+    const Rigid2 world_from_map = WorldFromMap(map);
+    for (size_t i = 0; i < set.centroids.size(); ++i) {
+      PointMark mark;
+      mark.position = world_from_map * set.centroids[i];
+      mark.size_m = set.sizes_m[i];
+      mark.color = kFrontierColor;
+      scene->frontiers.push_back(mark);
+    }
+    for (size_t i = 0; i < set.left_centroids.size(); ++i) {
+      PointMark mark;
+      mark.position = world_from_map * set.left_centroids[i];
+      mark.size_m = set.left_sizes_m[i];
+      mark.color = kLeftFrontierColor;
+      scene->left_frontiers.push_back(mark);
+    }
+  }
 }
 
 Scene RunView::BuildScene(double t) const {
@@ -196,19 +245,7 @@ Scene RunView::BuildScene(double t) const {
     }
     scene.robots.push_back(std::move(view));
   }
-  double newest = -1e300;
-  for (const auto& [map, set] : frontiers_) newest = std::max(newest, set.t);
-  for (const auto& [map, set] : frontiers_) {
-    if (set.t < newest - options_.frontier_max_age_s) continue;
-    const Rigid2 world_from_map = WorldFromMap(map);
-    for (size_t i = 0; i < set.centroids.size(); ++i) {
-      PointMark mark;
-      mark.position = world_from_map * set.centroids[i];
-      mark.size_m = set.sizes_m[i];
-      mark.color = kFrontierColor;
-      scene.frontiers.push_back(mark);
-    }
-  }
+  AddFrontierMarks(&scene);
   if (merged_map_) {
     scene.merged_map = &*merged_map_;
     scene.merged_map_revision = merged_revision_;

@@ -61,6 +61,10 @@ class RunView {
   // sizes in cells.
   void SetFrontiers(const std::string& map, const std::vector<Eigen::Vector2d>& centroids,
                     const std::vector<int>& sizes, double resolution, double t);
+  // The frontiers of that map that no robot is sent to (given up, unobservable, no path, too
+  // narrow), drawn apart from the live ones; call after SetFrontiers of the same message.
+  void SetLeftFrontiers(const std::string& map, const std::vector<Eigen::Vector2d>& centroids,
+                        const std::vector<int>& sizes, double resolution);
   // owner: the (virtual) robot the merged map belongs to, e.g. "Jade_Luna" or "MERGED".
   void SetMergedMap(OccupancyGrid grid, const std::string& owner);
   void SetTransforms(const std::vector<GroupTransform>& transforms);
@@ -87,11 +91,14 @@ class RunView {
   struct FrontierSet {
     std::vector<Eigen::Vector2d> centroids;
     std::vector<double> sizes_m;
+    std::vector<Eigen::Vector2d> left_centroids;
+    std::vector<double> left_sizes_m;
     double t = 0.0;
   };
   RobotTrack* Track(const std::string& robot);
   const RunRobot* Robot(const std::string& name) const;
   std::string ReferenceOf(const std::string& group) const;
+  void AddFrontierMarks(Scene* scene) const;
 
   std::vector<RunRobot> robots_;
   RunViewOptions options_;

@@ -58,6 +58,7 @@ struct Scene {
 
   std::vector<RobotView> robots;
   std::vector<PointMark> frontiers;
+  std::vector<PointMark> left_frontiers;  // frontiers no robot is sent to: crossed rings
   std::vector<std::string> header_lines;  // drawn top-left in the header band
 };
 

@@ -125,20 +125,7 @@ class DecideProcess {
                   << c.point.x() << ", " << c.point.y() << ") [" << BranchName(c.branch) << "]\n";
       }
     }
-    for (const GroupFrontiers& g : round.frontiers) {
-      mrslam::frontier_set_t msg;
-      msg.utime = tick.utime;
-      msg.map = g.group;
-      // A robot alone is its own group, in its own map frame; merged groups are global.
-      msg.frame = frames_.count(g.group) ? frames_[g.group] : global_frame_;
-      msg.num_frontiers = static_cast<int32_t>(g.frontiers.size());
-      for (const Frontier& f : g.frontiers) {
-        msg.xs.push_back(static_cast<float>(f.centroid.x()));
-        msg.ys.push_back(static_cast<float>(f.centroid.y()));
-        msg.sizes.push_back(static_cast<int32_t>(f.cells.size()));
-      }
-      node_->Publish(lcmio::kFrontiersChannel, &msg);
-    }
+    PublishFrontiers(round, tick.utime);
     mrslam::exploration_status_t status;
     status.utime = tick.utime;
     status.finished = round.finished;
@@ -150,6 +137,31 @@ class DecideProcess {
     if (round.finished && !reported_end_) {
       reported_end_ = true;
       std::cerr << "decide: exploration finished at t=" << t << ": " << round.reason << "\n";
+    }
+  }
+
+  // FRONTIERS, one message per group: the frontiers offered, and those left and why.
+  void PublishFrontiers(const RoundResult& round, int64_t utime) {
+    for (const GroupFrontiers& g : round.frontiers) {
+      mrslam::frontier_set_t msg;
+      msg.utime = utime;
+      msg.map = g.group;
+      // A robot alone is its own group, in its own map frame; merged groups are global.
+      msg.frame = frames_.count(g.group) ? frames_[g.group] : global_frame_;
+      msg.num_frontiers = static_cast<int32_t>(g.frontiers.size());
+      for (const Frontier& f : g.frontiers) {
+        msg.xs.push_back(static_cast<float>(f.centroid.x()));
+        msg.ys.push_back(static_cast<float>(f.centroid.y()));
+        msg.sizes.push_back(static_cast<int32_t>(f.cells.size()));
+      }
+      msg.num_left = static_cast<int32_t>(g.left.size());
+      for (const LeftFrontier& f : g.left) {
+        msg.left_xs.push_back(static_cast<float>(f.frontier.centroid.x()));
+        msg.left_ys.push_back(static_cast<float>(f.frontier.centroid.y()));
+        msg.left_sizes.push_back(static_cast<int32_t>(f.frontier.cells.size()));
+        msg.left_reasons.push_back(LeftReasonName(f.reason));
+      }
+      node_->Publish(lcmio::kFrontiersChannel, &msg);
     }
   }
 

@@ -191,6 +191,14 @@ class RenderProcess {
       sizes.push_back(m.sizes[i]);
     }
     run_->SetFrontiers(m.map, centroids, sizes, resolution_, m.utime * 1e-6);
+    std::vector<Eigen::Vector2d> left;
+    std::vector<int> left_sizes;
+    const size_t num_left = std::min({m.left_xs.size(), m.left_ys.size(), m.left_sizes.size()});
+    for (size_t i = 0; i < num_left; ++i) {
+      left.emplace_back(m.left_xs[i], m.left_ys[i]);
+      left_sizes.push_back(m.left_sizes[i]);
+    }
+    run_->SetLeftFrontiers(m.map, left, left_sizes, resolution_);
   }
 
   void OnTransforms(const mrslam::map_transform_set_t& m) {

@@ -80,9 +80,16 @@ TEST_CASE("decider sends a robot through a door only relaxed clearance passes", 
       REQUIRE(cmd);
       CHECK_FALSE(cmd->cancel);
       CHECK(cmd->point.x() == Approx(2.3).margin(0.06));
+      CHECK(round.frontiers[0].left.empty());
     } else {
       CHECK(round.num_frontiers == 0);
       CHECK((cmd == nullptr || cmd->cancel));
+      // The door's frontier is still in the map: it is left, as too narrow for the disc.
+      REQUIRE(round.frontiers.size() == 1);
+      CHECK(round.frontiers[0].frontiers.empty());
+      REQUIRE(round.frontiers[0].left.size() == 1);
+      CHECK(round.frontiers[0].left[0].reason == LeftReason::kTooNarrow);
+      CHECK(round.frontiers[0].left[0].frontier.centroid.x() == Approx(2.3).margin(0.06));
     }
   }
 }
@@ -161,6 +168,12 @@ TEST_CASE("decider keeps and re-sends a followed target, a target given up twice
   round = decider.Decide(later + 1.0, {jade});
   CHECK(round.num_frontiers == 0);
   CHECK(CommandFor(round, "Jade")->cancel);
+  // It is left, with the latest give-up's reason, and found once (the search through every
+  // free cell finds it again).
+  REQUIRE(round.frontiers.size() == 1);
+  REQUIRE(round.frontiers[0].left.size() == 1);
+  CHECK(round.frontiers[0].left[0].reason == LeftReason::kGaveUpNoPath);
+  CHECK(std::string(LeftReasonName(round.frontiers[0].left[0].reason)) == "gave_up_no_path");
   decider.ReportStatus("Jade", Report(NavState::kStopped), later + 2.0);
   round = decider.Decide(later + 2.0, {jade});
   CHECK(round.finished);

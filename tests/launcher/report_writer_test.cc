@@ -1,5 +1,7 @@
 #include "launcher/report_writer.h"
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -89,6 +91,31 @@ TEST_CASE("the markdown report of a run that ended early shows missing robot fie
   std::filesystem::remove_all(dir);
   CHECK(text.find("| Jade | – | – | – | – | no | – | – |") != std::string::npos);
   CHECK(text.find("| Luna | – |") != std::string::npos);
+}
+
+TEST_CASE("the markdown report lists the frontiers left at the end with why") {
+  const nlohmann::json report = {{"scenario", "small_narrow"},
+                                 {"robots", nlohmann::json::array()},
+                                 {"frontiers_at_end",
+                                  {{"offered", 0},
+                                   {"left", 1},
+                                   {"time_s", 61.0},
+                                   {"left_items",
+                                    {{{"map", "Jade_Luna"},
+                                      {"reason", "too_narrow"},
+                                      {"size_m", 0.6},
+                                      {"world_x", 7.25},
+                                      {"world_y", 5.1}}}}}}};
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("mrslam_report_writer_frontiers_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  WriteMarkdownReport(report, dir.string());
+  std::ifstream in(dir / "report.md");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove_all(dir);
+  CHECK(text.find("offered 0 frontier(s) and left 1") != std::string::npos);
+  CHECK(text.find("| Jade_Luna | too_narrow | 0.60 m | 7.25, 5.10 |") != std::string::npos);
 }
 
 TEST_CASE("plot ticks are 1, 2 or 5 times a power of ten and cover the range") {

@@ -14,6 +14,8 @@ inline const Eigen::Vector2d kMergedCentre(6.0, 1.2);
 // A frontier of the group.
 inline const Eigen::Vector2d kFrontier(7.0, 4.5);
 inline constexpr int kFrontierCells = 10;
+// A frontier of the group that no robot is sent to (a crossed ring, centred here).
+inline const Eigen::Vector2d kLeftFrontier(7.0, 2.5);
 // A point on Jade's planned path (a 1 m segment through it along world x).
 inline const Eigen::Vector2d kJadePathMiddle(5.6, 4.3);
 // Luna's target.

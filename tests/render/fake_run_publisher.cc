@@ -84,6 +84,12 @@ int main(int argc, char** argv) {
     frontiers.ys = {static_cast<float>(f.y())};
     frontiers.sizes = {render::fake_run::kFrontierCells};
     frontiers.num_frontiers = 1;
+    const Eigen::Vector2d left = global_from_world * render::fake_run::kLeftFrontier;
+    frontiers.left_xs = {static_cast<float>(left.x())};
+    frontiers.left_ys = {static_cast<float>(left.y())};
+    frontiers.left_sizes = {4};
+    frontiers.left_reasons = {"too_narrow"};
+    frontiers.num_left = 1;
     lcm.publish(lcmio::kFrontiersChannel, &frontiers);
 
     path2d_t path{};

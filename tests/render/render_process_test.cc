@@ -139,6 +139,12 @@ TEST_CASE("mrslam-render follows a lockstep run and writes snapshots, final.png 
   CHECK(frontier[2] > 240);  // magenta: red and blue high, green low
   CHECK(frontier[1] < 100);
   CHECK(frontier[0] > 180);
+  // The frontier left is a crossed ring: orange at its centre, where the cross's lines meet.
+  const cv::Vec3b left = pixel(fake::kLeftFrontier);
+  INFO("left frontier " << left);
+  CHECK(left == cv::Vec3b(mrslam::render::kLeftFrontierColor.b,
+                          mrslam::render::kLeftFrontierColor.g,
+                          mrslam::render::kLeftFrontierColor.r));
   const mrslam::render::Color jade = mrslam::render::RobotPaletteColor(0);
   const mrslam::render::Color luna = mrslam::render::RobotPaletteColor(1);
   CHECK(pixel(fake::kJadePathMiddle) == cv::Vec3b(jade.b, jade.g, jade.r));

@@ -109,7 +109,13 @@ TEST_CASE("the merged map and group frontiers sit in the reference robot's frame
   CHECK(world.angle() == Approx(M_PI / 2));
   view.SetFrontiers("Jade_Luna", {Eigen::Vector2d(1.0, 0.0)}, {10}, 0.05, 3.0);
   view.SetFrontiers("Mars", {Eigen::Vector2d(0.0, 0.0)}, {10}, 0.05, 1.0);  // stale, unknown
+  view.SetLeftFrontiers("Jade_Luna", {Eigen::Vector2d(0.0, 2.0)}, {4}, 0.05);
   const Scene scene = view.BuildScene(3.0);
+  // A left frontier is placed like the live ones, and drawn at least the robot's size.
+  REQUIRE(scene.left_frontiers.size() == 1);
+  CHECK(Near(scene.left_frontiers[0].position, {3.0, 2.0}));
+  CHECK(scene.left_frontiers[0].size_m == Approx(2 * 0.177));
+  CHECK(scene.header_lines[0].find("2 live, 1 left") != std::string::npos);
   REQUIRE(scene.merged_map != nullptr);
   CHECK(scene.merged_map_revision == 1);
   CHECK(Near(scene.world_from_merged.translation(), {5.0, 2.0}));
