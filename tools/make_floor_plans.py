@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Draws the shipped floor plans: scenarios/office.png, small.png, two_buildings.png and
-apartment.png.
+"""Draws the shipped floor plans: scenarios/office.png, small.png, small_narrow.png,
+two_buildings.png and apartment.png.
 
 8-bit grey PNGs written with zlib (Python 3 standard library only): 0 is wall, 255 free.
 Coordinates below are metres from the image's bottom-left corner, as in the scenarios.
@@ -137,6 +137,15 @@ def small():
     return p
 
 
+def small_narrow():
+    """The small flat with a closet in the right room's top corner whose only opening is a
+    0.2 m slot: the laser sees into it, no robot (0.354 m across) fits through."""
+    p = small()
+    p.vwall(6.6, 4.4, 6.0, 0.1)
+    p.hwall(4.4, 6.6, 8.0, 0.1, doors=[(7.2, 0.2)])
+    return p
+
+
 def two_buildings():
     """Two separate 5 m x 4 m buildings, 1 m apart: their maps must never be merged."""
     p = Plan(11.0, 4.0)
@@ -201,6 +210,7 @@ def main():
     os.makedirs(args.out_dir, exist_ok=True)
     office().write_png(os.path.join(args.out_dir, "office.png"))
     small().write_png(os.path.join(args.out_dir, "small.png"))
+    small_narrow().write_png(os.path.join(args.out_dir, "small_narrow.png"))
     two_buildings().write_png(os.path.join(args.out_dir, "two_buildings.png"))
     apartment().write_png(os.path.join(args.out_dir, "apartment.png"))
 

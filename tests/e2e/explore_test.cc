@@ -2,6 +2,8 @@
 // by themselves, over LCM inside this binary's own network namespace.
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -89,6 +91,28 @@ TEST_CASE("two separate buildings finish with two maps and no merge") {
   CHECK(fs::exists(out + "/maps/Jade.pgm"));
   CHECK(fs::exists(out + "/maps/Luna.pgm"));
   CHECK_FALSE(fs::exists(out + "/maps/merged.pgm"));
+}
+
+TEST_CASE("a closet behind a slot too narrow for the robots is left, and the run still ends") {
+  std::string out;
+  const auto report = Explore("small_narrow.yaml", &out);
+  CheckExplored(report, 2);
+  CHECK(report["stuck_near_start"]["robots"] == 0);
+  // The end came with no frontier offered, and the closet's (x 6.6..8, y 4.4..6 m in the
+  // world, tools/make_floor_plans.py) listed as too narrow for the disc.
+  const auto& frontiers = report["frontiers_at_end"];
+  INFO(frontiers.dump());
+  CHECK(frontiers["offered"] == 0);
+  bool closet_left = false;
+  for (const auto& f : frontiers["left_items"]) {
+    const double x = f["world_x"].get<double>(), y = f["world_y"].get<double>();
+    if (x > 6.6 && x < 8.0 && y > 4.4 && y < 6.0) closet_left = f["reason"] == "too_narrow";
+  }
+  CHECK(closet_left);
+  CHECK(frontiers["left"].get<size_t>() == frontiers["left_items"].size());
+  std::ifstream md(out + "/report.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  CHECK(text.find("## Frontiers at the end") != std::string::npos);
 }
 
 }  // namespace
