@@ -181,4 +181,38 @@ ControllerResult LocalController::Compute(
   return result;
 }
 
+ControllerResult LocalController::Crawl(
+    const Rigid2& pose, const std::vector<Eigen::Vector2d>& path,
+    const std::vector<Eigen::Vector2d>& unmapped_points_robot) const {
+  ControllerResult result;
+  result.blocked = true;
+  if (path.empty() || options_.crawl_linear <= 0.0) return result;
+  const Eigen::Vector2d carrot =
+      pose.inverse() * Carrot(path, pose.translation(), options_.crawl_lookahead_m);
+  const double heading_error = std::atan2(carrot.y(), carrot.x());
+  result.carrot_heading_rad = heading_error;
+  result.blocked = false;
+  result.squeezing = true;
+  if (std::abs(heading_error) > options_.crawl_align_rad) {
+    result.command.angular = TurnOnSpot(options_, heading_error);
+    return result;
+  }
+  const double v = std::min(options_.crawl_linear, carrot.norm());
+  const double w = std::clamp(options_.heading_gain * heading_error, -options_.max_angular,
+                              options_.max_angular);
+  double clearance_now = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : unmapped_points_robot) {
+    clearance_now = std::min(clearance_now, p.norm());
+  }
+  const double needed =
+      std::min(options_.robot_radius_m + options_.squeeze_safety_m, clearance_now - 1e-6);
+  if (ArcClearance(v, w, unmapped_points_robot) < needed) {
+    result.blocked = true;
+    return result;
+  }
+  result.command.linear = v;
+  result.command.angular = w;
+  return result;
+}
+
 }  // namespace mrslam::nav

@@ -21,6 +21,15 @@ struct LocalControllerOptions {
   double squeeze_safety_m = 0.01;
   double squeeze_linear = 0.15;   // m/s
   double squeeze_turn_rad = 1.0;  // most a squeezing arc may turn until it is scored
+  // In clutter, where no arc is free either way, the robot crawls along the plan itself
+  // (Crawl): the laser's noise of a centimetre or two puts returns inside any margin in a
+  // pocket barely wider than the robot, while the plan, made on the map (which averages many
+  // scans), keeps clear of what the map holds. 0: never.
+  double crawl_linear = 0.08;       // m/s
+  double crawl_lookahead_m = 0.25;  // carrot distance along the path while crawling
+  // Turn on the spot first when the path is farther off: at the lookahead, 0.05 rad drifts
+  // 1.25 cm sideways, inside the 2 cm a desk pocket leaves either side of the disc.
+  double crawl_align_rad = 0.05;
   double max_linear = 0.55;       // m/s, clamped to kKobukiMaxLinear
   double max_angular = 1.6;       // rad/s, clamped to kKobukiMaxAngular
   double max_linear_accel = 1.0;  // m/s^2, for slowing down before the goal
@@ -64,6 +73,12 @@ class LocalController {
 
   ControllerResult Compute(const Rigid2& pose, const std::vector<Eigen::Vector2d>& path,
                            const std::vector<Eigen::Vector2d>& scan_points_robot) const;
+
+  // Creeping along the path (see crawl_linear): turn on the spot to face the carrot, then
+  // crawl towards it, blocked only by `unmapped_points_robot` (returns the caller's map does
+  // not explain, such as another robot) that come within squeeze_safety_m of the disc.
+  ControllerResult Crawl(const Rigid2& pose, const std::vector<Eigen::Vector2d>& path,
+                         const std::vector<Eigen::Vector2d>& unmapped_points_robot) const;
 
   // Smallest distance from the robot's centre, moving along arc (v, w) for the horizon (from
   // the first step on), to any of `points` (robot frame). +inf when there are none.

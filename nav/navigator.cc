@@ -296,8 +296,32 @@ bool Navigator::BackingUp(double time_s, NavOutput* out) {
   return false;
 }
 
+bool Navigator::InClutter() const {
+  const double near = options_.controller.robot_radius_m + options_.controller.safety_m;
+  return std::any_of(scan_points_.begin(), scan_points_.end(),
+                     [&](const Eigen::Vector2d& p) { return p.norm() < near; });
+}
+
+std::vector<Eigen::Vector2d> Navigator::UnmappedReturns() const {
+  std::vector<Eigen::Vector2d> unmapped;
+  for (const Eigen::Vector2d& p : scan_points_) {
+    const Eigen::Vector2i cell = cost_map_.geometry.CellOf(*pose_ * p);
+    if (!cost_map_.Contains(cell.x(), cell.y()) ||
+        cost_map_.Clearance(cell.x(), cell.y()) > options_.mapped_return_m) {
+      unmapped.push_back(p);
+    }
+  }
+  return unmapped;
+}
+
 void Navigator::FollowPath(double time_s, NavOutput* out) {
-  const ControllerResult control = controller_.Compute(*pose_, path_, scan_points_);
+  ControllerResult control = controller_.Compute(*pose_, path_, scan_points_);
+  bool crawling = false;
+  if (control.blocked && InClutter()) {
+    const ControllerResult crawl = controller_.Crawl(*pose_, path_, UnmappedReturns());
+    crawling = !crawl.blocked;
+    if (crawling) control = crawl;
+  }
   out->command = control.command;
   if (control.blocked) {
     if (blocked_since_s_ < 0.0) blocked_since_s_ = time_s;
@@ -305,7 +329,10 @@ void Navigator::FollowPath(double time_s, NavOutput* out) {
   } else {
     blocked_since_s_ = -1.0;
     blocked_replans_ = 0;
-    FillStatus(NavState::kOperation, relaxed_path_ ? "following (relaxed clearance)" : "following",
+    FillStatus(NavState::kOperation,
+               crawling        ? "crawling out of clutter"
+               : relaxed_path_ ? "following (relaxed clearance)"
+                               : "following",
                &out->status);
   }
 }

@@ -42,6 +42,11 @@ struct NavigatorOptions {
   // backup_speed for backup_s, when the map shows the cells behind it free, then replans.
   double backup_speed = 0.12;
   double backup_s = 1.5;
+  // In clutter (a return within controller.safety_m of the disc) with no free arc, the robot
+  // crawls along its plan (LocalController::Crawl), minding only the returns farther than
+  // this from every obstacle cell of its map: walls it already holds are the plan's to keep
+  // clear of, and their returns are noisy at a pocket's few centimetres.
+  double mapped_return_m = 0.08;
   // No pose or scan for this long after having had them: the state becomes failure.
   double input_timeout_s = 3.0;
   // dtrav ignores pose steps longer than this (a SLAM correction is not travel).
@@ -147,6 +152,9 @@ class Navigator {
   bool NoProgress(double time_s);
   bool BackingUp(double time_s, NavOutput* out);
   void FollowPath(double time_s, NavOutput* out);
+  bool InClutter() const;  // a return within the controller's safety margin of the disc
+  // The scan's returns (robot frame) that no obstacle cell of the map explains.
+  std::vector<Eigen::Vector2d> UnmappedReturns() const;
 
   NavigatorOptions options_;
   LocalController controller_;

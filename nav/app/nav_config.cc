@@ -22,6 +22,9 @@ NavProcessOptions ReadNavOptions(Section& section) {
   section.OptionalPositive("scan_obstacle_range", &n.scan_obstacle_range_m, "m");
   section.OptionalPositive("backup_speed", &n.backup_speed, "m/s");
   section.OptionalNonNegative("backup_time", &n.backup_s, "s");
+  section.OptionalNonNegative("crawl_speed", &n.controller.crawl_linear, "m/s");
+  section.OptionalPositive("crawl_align", &n.controller.crawl_align_rad, "rad");
+  section.OptionalPositive("mapped_return", &n.mapped_return_m, "m");
   section.OptionalPositive("input_timeout", &n.input_timeout_s, "s");
   section.OptionalPositive("max_pose_step", &n.max_pose_step_m, "m");
   section.OptionalNonNegative("look_around", &n.look_around_rad, "rad");

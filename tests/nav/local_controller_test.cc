@@ -147,6 +147,30 @@ TEST_CASE("nav local controller squeezes slowly through a gap narrower than its 
   CHECK(stuck.pose.x() < 0.6);
 }
 
+TEST_CASE("nav local controller crawls along its path, minding only the returns it is given",
+          "[nav]") {
+  const LocalController controller;
+  const std::vector<Eigen::Vector2d> path = {{0, 0}, {1, 0}};
+  // Facing the path: a slow creep along it, nearly straight.
+  ControllerResult r = controller.Crawl(Rigid2(0, 0.005, 0.0), path, {});
+  CHECK_FALSE(r.blocked);
+  CHECK(r.command.linear == Approx(controller.options().crawl_linear));
+  CHECK(std::abs(r.command.angular) < 0.3);
+  // Off its direction: a turn on the spot first.
+  r = controller.Crawl(Rigid2(0, 0, 0.5), path, {});
+  CHECK_FALSE(r.blocked);
+  CHECK(r.command.linear == 0.0);
+  CHECK(r.command.angular < 0.0);
+  // A return right ahead (another robot, say) stops it.
+  r = controller.Crawl(Rigid2(0, 0, 0), path, WallAhead(0.25, 0.1));
+  CHECK(r.blocked);
+  CHECK(r.command.linear == 0.0);
+  // crawl_linear 0 turns it off.
+  LocalControllerOptions off;
+  off.crawl_linear = 0.0;
+  CHECK(LocalController(off).Crawl(Rigid2(0, 0, 0), path, {}).blocked);
+}
+
 TEST_CASE("nav local controller never exceeds the Kobuki's limits", "[nav]") {
   LocalControllerOptions options;
   options.max_linear = 5.0;

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "nav/map_stats.h"
 #include "tests/nav/test_grids.h"
@@ -161,6 +162,64 @@ TEST_CASE("nav navigator backs up when blocked nose to nose and replanning does 
     }
   }
   CHECK(backed_up);
+}
+
+// The robot at (0.98, 1.0) facing a desk 4 cm ahead, boxes 2 cm to either side: the only
+// way out is backwards down a 0.4 m pocket (as scenarios/small_clutter.yaml).
+OccupancyGrid DeskPocket() {
+  OccupancyGrid world = testing::Room(80, 60, 0.05);
+  auto fill = [&](int x0, int x1, int y0, int y1) {
+    for (int x = x0; x < x1; ++x) {
+      for (int y = y0; y < y1; ++y) world.at(x, y) = kCellOccupied;
+    }
+  };
+  fill(24, 32, 11, 29);  // the desk, x 1.2..1.6 m
+  fill(14, 24, 24, 31);  // left box, y 1.2..1.55 m
+  fill(14, 24, 1, 16);   // right box, y up to 0.8 m
+  return world;
+}
+
+struct PocketRun {
+  Rigid2 pose;
+  bool crawled = false;
+  bool reached = false;
+};
+
+// Closed loop at 10 Hz with range noise of 1.2 cm, as the simulator's laser has at short range.
+PocketRun DriveOutOfPocket(const NavigatorOptions& options) {
+  const OccupancyGrid world = DeskPocket();
+  Navigator nav(options);
+  nav.UpdateMap(world);
+  nav.SetTarget(1, {0.4, 2.5}, 0.0);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.012);
+  PocketRun run;
+  run.pose = Rigid2(0.98, 1.0, 0.0);
+  for (double t = 0.0; t < 40.0 && nav.has_target(); t += 0.1) {
+    std::vector<Eigen::Vector2d> scan =
+        testing::ScanFromGrid(world, {run.pose.x(), run.pose.y(), run.pose.angle()});
+    for (Eigen::Vector2d& p : scan) p *= (p.norm() + noise(rng)) / p.norm();
+    nav.UpdatePose(run.pose, t);
+    nav.UpdateScan(scan, t);
+    const NavOutput out = nav.Step(t);
+    run.crawled = run.crawled || out.status.detail == "crawling out of clutter";
+    run.reached = out.status.outcome == TargetOutcome::kReached;
+    run.pose = Integrate(run.pose, out.command, 0.1);
+  }
+  return run;
+}
+
+TEST_CASE("nav navigator crawls out of a pocket that its scan's noise closes", "[nav]") {
+  const PocketRun run = DriveOutOfPocket(NavigatorOptions{});
+  CHECK(run.crawled);
+  CHECK(run.reached);
+  // Without the crawl every arc is refused in the pocket, and the robot never leaves it.
+  NavigatorOptions no_crawl;
+  no_crawl.controller.crawl_linear = 0.0;
+  const PocketRun stuck = DriveOutOfPocket(no_crawl);
+  CHECK_FALSE(stuck.crawled);
+  CHECK_FALSE(stuck.reached);
+  CHECK(stuck.pose.x() > 0.7);
 }
 
 TEST_CASE("nav navigator status: remaining distance shrinks while operating", "[nav]") {
