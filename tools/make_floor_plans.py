@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Draws the shipped floor plans: scenarios/office.png, small.png, small_narrow.png,
-two_buildings.png and apartment.png.
+small_clutter.png, two_buildings.png and apartment.png.
 
 8-bit grey PNGs written with zlib (Python 3 standard library only): 0 is wall, 255 free.
 Coordinates below are metres from the image's bottom-left corner, as in the scenarios.
@@ -146,6 +146,19 @@ def small_narrow():
     return p
 
 
+def small_clutter():
+    """The small flat with Jade's start (0.98, 1.0) boxed in on three sides: a desk 4 cm
+    ahead and boxes 2 cm to either side, so that the only way out is backwards down a 0.4 m
+    pocket, inside the planner's lethal band all the way; chairs are strewn around the room."""
+    p = small()
+    p.rect(1.2, 0.55, 1.6, 1.45)   # the desk ahead
+    p.rect(0.7, 1.2, 1.2, 1.55)    # a box on the left
+    p.rect(0.7, 0.15, 1.2, 0.8)    # a box on the right, against the bottom wall
+    for x0, y0 in ((2.0, 1.8), (0.4, 2.4), (2.9, 0.5), (1.6, 2.8), (3.5, 2.2)):
+        p.rect(x0, y0, x0 + 0.4, y0 + 0.4)  # chairs
+    return p
+
+
 def two_buildings():
     """Two separate 5 m x 4 m buildings, 1 m apart: their maps must never be merged."""
     p = Plan(11.0, 4.0)
@@ -211,6 +224,7 @@ def main():
     office().write_png(os.path.join(args.out_dir, "office.png"))
     small().write_png(os.path.join(args.out_dir, "small.png"))
     small_narrow().write_png(os.path.join(args.out_dir, "small_narrow.png"))
+    small_clutter().write_png(os.path.join(args.out_dir, "small_clutter.png"))
     two_buildings().write_png(os.path.join(args.out_dir, "two_buildings.png"))
     apartment().write_png(os.path.join(args.out_dir, "apartment.png"))
 

@@ -115,4 +115,16 @@ TEST_CASE("a closet behind a slot too narrow for the robots is left, and the run
   CHECK(text.find("## Frontiers at the end") != std::string::npos);
 }
 
+TEST_CASE("a robot that starts boxed in at a desk crawls out and explores") {
+  std::string out;
+  const auto report = Explore("small_clutter.yaml", &out);
+  CheckExplored(report, 2);
+  CHECK(report["stuck_near_start"]["robots"] == 0);
+  const auto& jade = report["robots"][0];
+  INFO(jade.dump());
+  CHECK(jade["left_start"] == true);
+  CHECK(jade["distance_m"].get<double>() > 2.0);
+  CHECK(jade["merged"] == true);
+}
+
 }  // namespace
