@@ -1,5 +1,6 @@
 #include "nav/reachable_area.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 
@@ -8,7 +9,8 @@
 namespace mrslam::nav {
 
 std::vector<uint8_t> ReachableFreeArea(const OccupancyGrid& plan, double robot_radius_m,
-                                       const std::vector<Eigen::Vector2d>& starts, double rim_m) {
+                                       const std::vector<Eigen::Vector2d>& starts, double rim_m,
+                                       double start_escape_m) {
   const GridGeometry& g = plan.geometry;
   CostMapOptions truth_options;
   truth_options.robot_radius_m = robot_radius_m;
@@ -23,6 +25,15 @@ std::vector<uint8_t> ReachableFreeArea(const OccupancyGrid& plan, double robot_r
     reachable[i] = 1;
     queue.push_back(i);
   }
+  const double escape_sq = start_escape_m * start_escape_m;
+  const auto passable = [&](int cx, int cy) {
+    if (truth.IsTraversable(cx, cy)) return true;
+    if (!g.Contains(cx, cy) || plan.cells[g.Index(cx, cy)] >= 50) return false;
+    const Eigen::Vector2d centre = g.CellCenter(cx, cy);
+    return std::any_of(starts.begin(), starts.end(), [&](const Eigen::Vector2d& s) {
+      return (centre - s).squaredNorm() <= escape_sq;
+    });
+  };
   const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
   std::vector<int> rim_sources;  // cells of the disc's component next to a cell outside it
   while (!queue.empty()) {
@@ -32,7 +43,7 @@ std::vector<uint8_t> ReachableFreeArea(const OccupancyGrid& plan, double robot_r
     bool border = false;
     for (int k = 0; k < 4; ++k) {
       const int nx = x + dx[k], ny = y + dy[k];
-      if (!truth.IsTraversable(nx, ny)) {
+      if (!passable(nx, ny)) {
         border = true;
         continue;
       }

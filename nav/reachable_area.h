@@ -15,9 +15,12 @@ namespace mrslam::nav {
 // free cells). The rim takes in what the disc cannot cover itself: the band along walls, the
 // gaps between clutter, and what shows of a room through a gap narrower than the robot. Free
 // cells round a corner behind such a gap are seen from nowhere the robot can go, so that no
-// explorer could know them; they do not count.
+// explorer could know them; they do not count. A start in the disc's lethal band (a robot
+// parked at a desk) may leave it through any free cell within `start_escape_m` of it, as the
+// planner's start escape (GridPlannerOptions::start_escape_radius_m) lets a robot out.
 std::vector<uint8_t> ReachableFreeArea(const OccupancyGrid& floor_plan, double robot_radius_m,
-                                       const std::vector<Eigen::Vector2d>& starts, double rim_m);
+                                       const std::vector<Eigen::Vector2d>& starts, double rim_m,
+                                       double start_escape_m = 0.35);
 
 }  // namespace mrslam::nav
 

@@ -43,5 +43,25 @@ TEST_CASE("the reachable area is what the robot can reach or see from there", "[
   CHECK_FALSE(counts(wide, 42, 50));
 }
 
+TEST_CASE("a start boxed in closer than the disc's clearance still reaches the room", "[nav]") {
+  // A 0.4 m pocket (cells y 16..23) between two boxes from x = 0.7 m to 1.2 m, a desk at its
+  // end: no cell of it keeps the disc's clearance, but the robot parked in it can leave.
+  OccupancyGrid plan = mrslam::testing::Room(80, 60, 0.05);
+  for (int x = 14; x < 24; ++x) {
+    for (int y = 1; y < 16; ++y) plan.at(x, y) = kCellOccupied;
+    for (int y = 24; y < 31; ++y) plan.at(x, y) = kCellOccupied;
+  }
+  for (int x = 24; x < 32; ++x) {
+    for (int y = 11; y < 29; ++y) plan.at(x, y) = kCellOccupied;
+  }
+  const auto counts = [&](const std::vector<uint8_t>& mask, const Eigen::Vector2d& p) {
+    const Eigen::Vector2i c = plan.geometry.CellOf(p);
+    return mask[plan.geometry.Index(c.x(), c.y())] != 0;
+  };
+  const Eigen::Vector2d start(0.98, 1.0), far_corner(3.5, 2.5);
+  CHECK(counts(ReachableFreeArea(plan, 0.177, {start}, 1.5), far_corner));
+  CHECK_FALSE(counts(ReachableFreeArea(plan, 0.177, {start}, 1.5, 0.0), far_corner));
+}
+
 }  // namespace
 }  // namespace mrslam::nav
