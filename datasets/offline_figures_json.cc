@@ -23,6 +23,9 @@ nlohmann::json OfflineFiguresJson(const CarmenLog& log, const OfflineSlamFigures
             {"pairs", f.rpe_10m.pairs}}},
           {"ms_per_scan", {{"median", f.ms_median}, {"p95", f.ms_p95}}},
           {"wall_agreement", f.wall_agreement},
+          {"wall_agreement_aligned", f.wall_agreement_aligned},
+          {"best_fit",
+           {{"x_m", f.best_fit.x()}, {"y_m", f.best_fit.y()}, {"theta_rad", f.best_fit.angle()}}},
           {"loop_closures", f.loop_closures},
           {"map_updates", f.map_updates},
           {"rejected_matches", f.rejected}};

@@ -112,6 +112,28 @@ double WallAgreement(const OccupancyGrid& map, const Rigid2& map_to_reference,
   return occupied ? static_cast<double>(agreeing) / occupied : 0.0;
 }
 
+Rigid2 BestRigidFit(const std::vector<Rigid2>& estimate, const std::vector<Rigid2>& reference) {
+  const size_t n = std::min(estimate.size(), reference.size());
+  if (n < 2) return Rigid2();
+  Eigen::Vector2d mean_e = Eigen::Vector2d::Zero(), mean_r = Eigen::Vector2d::Zero();
+  for (size_t i = 0; i < n; ++i) {
+    mean_e += estimate[i].translation();
+    mean_r += reference[i].translation();
+  }
+  mean_e /= static_cast<double>(n);
+  mean_r /= static_cast<double>(n);
+  double dot = 0.0, cross = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d e = estimate[i].translation() - mean_e;
+    const Eigen::Vector2d r = reference[i].translation() - mean_r;
+    dot += e.dot(r);
+    cross += e.x() * r.y() - e.y() * r.x();
+  }
+  const double angle = std::atan2(cross, dot);
+  const Eigen::Vector2d shift = mean_r - Eigen::Rotation2Dd(angle) * mean_e;
+  return Rigid2(shift.x(), shift.y(), angle);
+}
+
 OfflineSlamFigures EvaluateOfflineSlam(const OfflineSlamRun& run,
                                        const OfflineSlamOptions& options) {
   OfflineSlamFigures f;
@@ -125,6 +147,9 @@ OfflineSlamFigures EvaluateOfflineSlam(const OfflineSlamRun& run,
   f.ms_p95 = slam::Percentile(run.scan_ms, 0.95);
   f.wall_agreement =
       WallAgreement(run.map, run.map_to_log, run.reference_map, options.wall_tolerance);
+  f.best_fit = BestRigidFit(run.estimate, run.reference);
+  f.wall_agreement_aligned = WallAgreement(run.map, f.best_fit * run.map_to_log, run.reference_map,
+                                           options.wall_tolerance);
   f.loop_closures = run.counters.loop_closures;
   f.map_updates = run.counters.map_updates;
   f.rejected = run.counters.rejected_matches;

@@ -55,11 +55,20 @@ struct OfflineSlamFigures {
   double rpe_10m_percent = 0.0;  // rpe_10m.translation over 10 m
   double ms_median = 0.0, ms_p95 = 0.0;
   double wall_agreement = 0.0;  // share of the SLAM map's wall cells near a reference wall
+  // The same after the rigid transform that best fits the trajectory to the reference (least
+  // squares over every position): a heading error of a fraction of a degree at the first
+  // scan turns a good map by that much, and 50 m away its walls miss by most of a metre.
+  double wall_agreement_aligned = 0.0;
+  Rigid2 best_fit;  // that transform, in the log's frame: reference ~ best_fit * estimate
   int64_t loop_closures = 0, map_updates = 0, rejected = 0;
 };
 
 OfflineSlamFigures EvaluateOfflineSlam(const OfflineSlamRun& run,
                                        const OfflineSlamOptions& options);
+
+// The rigid transform T minimising the sum of |T * estimate[i] - reference[i]|^2 over the
+// positions (Umeyama's closed form in 2-D, no scale); the identity for fewer than 2 poses.
+Rigid2 BestRigidFit(const std::vector<Rigid2>& estimate, const std::vector<Rigid2>& reference);
 
 // The share of map's occupied cells whose centre, taken into the reference's frame by
 // map_to_reference, lies within tolerance of an occupied cell of reference (0 without any).

@@ -16,9 +16,10 @@ namespace {
 void PrintSummary(const datasets::OfflineSlamFigures& f) {
   std::printf(
       "%d scans | ATE %.3f m | RPE 1 m %.3f m %.4f rad | RPE 10 m %.3f m (%.2f %%) %.4f rad | "
-      "walls %.1f %% | %.2f ms median, %.2f ms p95 per scan\n",
+      "walls %.1f %% (best fit %.1f %%) | %.2f ms median, %.2f ms p95 per scan\n",
       f.scans, f.ate.rmse, f.rpe_1m.translation, f.rpe_1m.rotation, f.rpe_10m.translation,
-      f.rpe_10m_percent, f.rpe_10m.rotation, 100.0 * f.wall_agreement, f.ms_median, f.ms_p95);
+      f.rpe_10m_percent, f.rpe_10m.rotation, 100.0 * f.wall_agreement,
+      100.0 * f.wall_agreement_aligned, f.ms_median, f.ms_p95);
 }
 
 }  // namespace

@@ -60,11 +60,12 @@ void PrintRow(const std::string& name, uint64_t seed, const datasets::OfflineSla
               double amortised_ms) {
   std::printf(
       "%-15s seed %2lu %4d scans | ATE rmse %.3f m | RPE(1 m) %.3f m | RPE(10 m) %.3f m "
-      "(%.2f %%) | walls within 10 cm %.1f %% | scan amortised %.2f ms median %.2f ms p95 %.2f "
-      "ms | %ld loop closures\n",
+      "(%.2f %%) | walls within 10 cm %.1f %% (best fit %.1f %%) | scan amortised %.2f ms median "
+      "%.2f ms p95 %.2f ms | %ld loop closures\n",
       name.c_str(), static_cast<unsigned long>(seed), f.scans, f.ate.rmse, f.rpe_1m.translation,
-      f.rpe_10m.translation, f.rpe_10m_percent, 100.0 * f.wall_agreement, amortised_ms, f.ms_median,
-      f.ms_p95, static_cast<long>(f.loop_closures));
+      f.rpe_10m.translation, f.rpe_10m_percent, 100.0 * f.wall_agreement,
+      100.0 * f.wall_agreement_aligned, amortised_ms, f.ms_median, f.ms_p95,
+      static_cast<long>(f.loop_closures));
   std::fflush(stdout);
 }
 

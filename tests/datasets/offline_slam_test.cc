@@ -1,6 +1,8 @@
 #include "datasets/offline_slam.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
 
 namespace mrslam {
 namespace datasets {
@@ -28,6 +30,25 @@ TEST_CASE("wall agreement counts the map's walls near a reference wall") {
   OccupancyGrid half = WallGrid(40);
   for (int x = 0; x < 80; ++x) half.at(x, 60) = kCellOccupied;
   CHECK(WallAgreement(half, Rigid2(), reference, 0.10) == Approx(0.5));
+}
+
+TEST_CASE("the best rigid fit takes a trajectory onto its reference") {
+  std::vector<Rigid2> reference, estimate;
+  const Rigid2 error(0.4, -1.2, 0.03);  // what the estimate is off by, as a whole
+  for (int i = 0; i < 20; ++i) {
+    const Rigid2 pose(0.5 * i, std::sin(0.3 * i), 0.1 * i);
+    reference.push_back(pose);
+    estimate.push_back(error.inverse() * pose);
+  }
+  const Rigid2 fit = BestRigidFit(estimate, reference);
+  CHECK(fit.x() == Approx(error.x()).margin(1e-9));
+  CHECK(fit.y() == Approx(error.y()).margin(1e-9));
+  CHECK(fit.angle() == Approx(error.angle()).margin(1e-9));
+  // Noise on the estimate only scatters it: the fit stays near.
+  estimate[3] = Rigid2(estimate[3].x() + 0.05, estimate[3].y(), estimate[3].angle());
+  CHECK(BestRigidFit(estimate, reference).angle() == Approx(error.angle()).margin(0.01));
+  // Under two poses there is no rotation to fit.
+  CHECK(BestRigidFit({estimate[0]}, {reference[0]}).translation().norm() == 0.0);
 }
 
 }  // namespace
