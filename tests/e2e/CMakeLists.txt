@@ -13,6 +13,11 @@ if(TARGET mrslam-slam AND TARGET mrslam-nav AND TARGET mrslam-decide AND TARGET 
     LIBS nlohmann_json::nlohmann_json NETNS)
   mrslam_add_catch_test(e2e_isolation_test reliability SOURCES isolation_test.cc
     LIBS nlohmann_json::nlohmann_json NETNS)
+  # Opt-in (label large, left out of scripts/bootstrap test): six robots on a real floor plan.
+  add_test(NAME "e2e.large: six robots explore a 400 square metre real floor plan"
+    COMMAND e2e_explore_test "[large]")
+  set_tests_properties("e2e.large: six robots explore a 400 square metre real floor plan"
+    PROPERTIES LABELS large TIMEOUT 3600 SKIP_REGULAR_EXPRESSION "${MRSLAM_SKIP_REGEX}")
   foreach(test e2e_explore_test e2e_faults_test e2e_isolation_test)
     add_dependencies(${test} mrslam mrslam-sim mrslam-slam mrslam-nav mrslam-decide mrslam-merge)
   endforeach()

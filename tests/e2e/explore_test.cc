@@ -8,6 +8,7 @@
 #include <string>
 
 #include "run_scenario.h"
+#include "tests/data_dir.h"
 
 namespace {
 
@@ -125,6 +126,20 @@ TEST_CASE("a robot that starts boxed in at a desk crawls out and explores") {
   CHECK(jade["left_start"] == true);
   CHECK(jade["distance_m"].get<double>() > 2.0);
   CHECK(jade["merged"] == true);
+}
+
+// Opt-in (ctest -L large): about ten minutes of wall time on two cores.
+TEST_CASE("six robots explore a 400 square metre real floor plan", "[.][large]") {
+  if (mrslam::testing::SkipWithoutData("maps/ut_gdc3/3.yaml")) return;
+  std::string out;
+  const auto report = Explore("real_plans/ut_gdc3_despeckled.yaml", &out);
+  CheckExplored(report, 6);
+  CHECK(report["coverage"].get<double>() >= 0.97);
+  CHECK(report["stuck_near_start"]["robots"] == 0);
+  for (const auto& robot : report["robots"]) {
+    INFO(robot["name"]);
+    CHECK(robot["merged"] == true);
+  }
 }
 
 }  // namespace
