@@ -209,20 +209,15 @@ void RunView::AddFrontierMarks(Scene* scene) const {
   for (const auto& [map, set] : frontiers_) {
     if (set.t < newest - options_.frontier_max_age_s) continue;
     const Rigid2 world_from_map = WorldFromMap(map);
-    for (size_t i = 0; i < set.centroids.size(); ++i) {
-      PointMark mark;
-      mark.position = world_from_map * set.centroids[i];
-      mark.size_m = set.sizes_m[i];
-      mark.color = kFrontierColor;
-      scene->frontiers.push_back(mark);
-    }
-    for (size_t i = 0; i < set.left_centroids.size(); ++i) {
-      PointMark mark;
-      mark.position = world_from_map * set.left_centroids[i];
-      mark.size_m = set.left_sizes_m[i];
-      mark.color = kLeftFrontierColor;
-      scene->left_frontiers.push_back(mark);
-    }
+    const auto place = [&](const std::vector<Eigen::Vector2d>& centroids,
+                           const std::vector<double>& sizes_m, const Color& color,
+                           std::vector<PointMark>* marks) {
+      for (size_t i = 0; i < centroids.size(); ++i) {
+        marks->push_back({world_from_map * centroids[i], sizes_m[i], color});
+      }
+    };
+    place(set.centroids, set.sizes_m, kFrontierColor, &scene->frontiers);
+    place(set.left_centroids, set.left_sizes_m, kLeftFrontierColor, &scene->left_frontiers);
   }
 }
 

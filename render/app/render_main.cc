@@ -182,22 +182,22 @@ class RenderProcess {
         });
   }
 
+  // The offered frontiers, then those left, each as centroids and cell counts.
   void OnFrontiers(const mrslam::frontier_set_t& m) {
-    std::vector<Eigen::Vector2d> centroids;
-    std::vector<int> sizes;
-    const size_t n = std::min({m.xs.size(), m.ys.size(), m.sizes.size()});
-    for (size_t i = 0; i < n; ++i) {
-      centroids.emplace_back(m.xs[i], m.ys[i]);
-      sizes.push_back(m.sizes[i]);
-    }
+    std::vector<Eigen::Vector2d> centroids, left;
+    std::vector<int> sizes, left_sizes;
+    const auto unpack = [](const std::vector<float>& xs, const std::vector<float>& ys,
+                           const std::vector<int32_t>& cells, std::vector<Eigen::Vector2d>* points,
+                           std::vector<int>* counts) {
+      const size_t n = std::min({xs.size(), ys.size(), cells.size()});
+      for (size_t i = 0; i < n; ++i) {
+        points->emplace_back(xs[i], ys[i]);
+        counts->push_back(cells[i]);
+      }
+    };
+    unpack(m.xs, m.ys, m.sizes, &centroids, &sizes);
+    unpack(m.left_xs, m.left_ys, m.left_sizes, &left, &left_sizes);
     run_->SetFrontiers(m.map, centroids, sizes, resolution_, m.utime * 1e-6);
-    std::vector<Eigen::Vector2d> left;
-    std::vector<int> left_sizes;
-    const size_t num_left = std::min({m.left_xs.size(), m.left_ys.size(), m.left_sizes.size()});
-    for (size_t i = 0; i < num_left; ++i) {
-      left.emplace_back(m.left_xs[i], m.left_ys[i]);
-      left_sizes.push_back(m.left_sizes[i]);
-    }
     run_->SetLeftFrontiers(m.map, left, left_sizes, resolution_);
   }
 
