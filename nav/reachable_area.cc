@@ -8,6 +8,37 @@
 
 namespace mrslam::nav {
 
+namespace {
+
+// The reachable cells plus what the laser sees from the border cells within the rim.
+std::vector<uint8_t> SeenWithinRim(const OccupancyGrid& plan, const std::vector<uint8_t>& reachable,
+                                   const std::vector<int>& rim_sources, double rim_m) {
+  // A ray from inside the component leaves it through a border cell, so casting from the
+  // border cells sees what any of its cells sees within the rim. One-degree steps keep the
+  // rays closer than a cell apart out to 2.8 m.
+  std::vector<uint8_t> seen = reachable;
+  const GridGeometry& g = plan.geometry;
+  const int rays = 360;
+  const double step = 0.5 * g.resolution;
+  for (const int i : rim_sources) {
+    const Eigen::Vector2d from = g.CellCenter(i % g.width, i / g.width);
+    for (int k = 0; k < rays; ++k) {
+      const double a = 2.0 * M_PI * k / rays;
+      const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+      for (double r = step; r <= rim_m; r += step) {
+        const Eigen::Vector2i c = g.CellOf(from + r * dir);
+        if (!g.Contains(c.x(), c.y())) break;
+        const size_t ci = g.Index(c.x(), c.y());
+        if (plan.cells[ci] >= 50) break;
+        seen[ci] = 1;
+      }
+    }
+  }
+  return seen;
+}
+
+}  // namespace
+
 std::vector<uint8_t> ReachableFreeArea(const OccupancyGrid& plan, double robot_radius_m,
                                        const std::vector<Eigen::Vector2d>& starts, double rim_m,
                                        double start_escape_m) {
@@ -54,26 +85,7 @@ std::vector<uint8_t> ReachableFreeArea(const OccupancyGrid& plan, double robot_r
     }
     if (border) rim_sources.push_back(i);
   }
-  // A ray from inside the component leaves it through a border cell, so casting from the
-  // border cells sees what any of its cells sees within the rim. One-degree steps keep the
-  // rays closer than a cell apart out to 2.8 m.
-  std::vector<uint8_t> seen = reachable;
-  const int rays = 360;
-  const double step = 0.5 * g.resolution;
-  for (const int i : rim_sources) {
-    const Eigen::Vector2d from = g.CellCenter(i % g.width, i / g.width);
-    for (int k = 0; k < rays; ++k) {
-      const double a = 2.0 * M_PI * k / rays;
-      const Eigen::Vector2d dir(std::cos(a), std::sin(a));
-      for (double r = step; r <= rim_m; r += step) {
-        const Eigen::Vector2i c = g.CellOf(from + r * dir);
-        if (!g.Contains(c.x(), c.y())) break;
-        const size_t ci = g.Index(c.x(), c.y());
-        if (plan.cells[ci] >= 50) break;
-        seen[ci] = 1;
-      }
-    }
-  }
+  std::vector<uint8_t> seen = SeenWithinRim(plan, reachable, rim_sources, rim_m);
   for (size_t i = 0; i < seen.size(); ++i) seen[i] = seen[i] && plan.cells[i] < 50 ? 1 : 0;
   return seen;
 }
