@@ -339,6 +339,7 @@ std::vector<bool> Decider::FillPathCosts(const std::vector<GroupWork>& work,
   nav::GridPlannerOptions wavefront = options_.planner;
   wavefront.allow_unknown = false;  // frontiers are reached through known space
   std::vector<bool> held_back(input->candidates.size(), false);
+  nav::DistanceField field;  // one for every robot's wavefront: its storage is reused
   for (const GroupWork& w : work) {
     std::vector<Eigen::Vector2d> targets;
     for (int c = w.first_candidate; c < w.first_candidate + w.num_candidates; ++c) {
@@ -348,15 +349,14 @@ std::vector<bool> Decider::FillPathCosts(const std::vector<GroupWork>& work,
     for (const int v : w.views) {
       const RobotView& robot = input->robots[v];
       if (robot.state == NavState::kFailure) continue;
-      nav::DistanceField field =
-          nav::ComputeDistanceField(w.cost_map, robot.position, wavefront, &targets);
+      nav::ComputeDistanceField(w.cost_map, robot.position, wavefront, &targets, &field);
       // A robot that reaches none of them tries the navigator's relaxed clearance.
       const bool reaches_none = std::none_of(targets.begin(), targets.end(), [&](const auto& t) {
         return std::isfinite(field.At(t));
       });
       if (reaches_none && !targets.empty() && !w.relaxed && options_.relaxed_clearance_m > 0.0) {
         if (!relaxed) relaxed = nav::BuildCostMap(w.grid, RelaxedCostMapOptions());
-        field = nav::ComputeDistanceField(*relaxed, robot.position, wavefront, &targets);
+        nav::ComputeDistanceField(*relaxed, robot.position, wavefront, &targets, &field);
       }
       for (int c = w.first_candidate; c < w.first_candidate + w.num_candidates; ++c) {
         double& cost = input->cost[v][c];

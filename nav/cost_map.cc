@@ -39,13 +39,13 @@ void Transform1d(const double* f, int n, double* d, int* v, double* z) {
   }
 }
 
-}  // namespace
-
-std::vector<float> SquaredDistanceTransform(const std::vector<uint8_t>& is_source, int width,
-                                            int height) {
+// SquaredDistanceTransform into *out_ptr, reusing its storage.
+void SquaredDistanceTransformInto(const std::vector<uint8_t>& is_source, int width, int height,
+                                  std::vector<float>* out_ptr) {
+  std::vector<float>& out = *out_ptr;
   const size_t n = static_cast<size_t>(width) * height;
-  std::vector<float> out(n, static_cast<float>(kNoSource));
-  if (n == 0) return out;
+  out.assign(n, static_cast<float>(kNoSource));
+  if (n == 0) return;
   const int longest = std::max(width, height);
   std::vector<double> f(longest), d(longest), z(longest + 1);
   std::vector<int> v(longest);
@@ -62,13 +62,33 @@ std::vector<float> SquaredDistanceTransform(const std::vector<uint8_t>& is_sourc
       out[static_cast<size_t>(y) * width + x] = static_cast<float>(d[y]);
     }
   }
-  if (!any_source) return out;
+  if (!any_source) return;
   for (int y = 0; y < height; ++y) {
     float* row = &out[static_cast<size_t>(y) * width];
     for (int x = 0; x < width; ++x) f[x] = row[x];
     Transform1d(f.data(), width, d.data(), v.data(), z.data());
     for (int x = 0; x < width; ++x) row[x] = static_cast<float>(std::min(d[x], kNoSource));
   }
+}
+
+// BuildCostMap's per-cell temporaries, kept per thread: a large map's arrays allocated afresh
+// for every plan and round cost more in page faults than the transform itself.
+struct CostMapScratch {
+  std::vector<uint8_t> obstacle;
+  std::vector<float> squared;
+};
+
+CostMapScratch& ThreadScratch() {
+  thread_local CostMapScratch scratch;
+  return scratch;
+}
+
+}  // namespace
+
+std::vector<float> SquaredDistanceTransform(const std::vector<uint8_t>& is_source, int width,
+                                            int height) {
+  std::vector<float> out;
+  SquaredDistanceTransformInto(is_source, width, height, &out);
   return out;
 }
 
@@ -81,11 +101,20 @@ CostMapOptions WithRelaxedClearance(const CostMapOptions& options, double relaxa
 CostMap BuildCostMap(const OccupancyGrid& grid, const CostMapOptions& options,
                      const std::vector<Eigen::Vector2d>& extra_obstacles) {
   CostMap map;
+  BuildCostMap(grid, options, extra_obstacles, &map);
+  return map;
+}
+
+void BuildCostMap(const OccupancyGrid& grid, const CostMapOptions& options,
+                  const std::vector<Eigen::Vector2d>& extra_obstacles, CostMap* out) {
+  CostMap& map = *out;
   map.geometry = grid.geometry;
   const int width = grid.width();
   const int height = grid.height();
   const size_t n = grid.geometry.NumCells();
-  std::vector<uint8_t> obstacle(n, 0);
+  CostMapScratch& scratch = ThreadScratch();
+  std::vector<uint8_t>& obstacle = scratch.obstacle;
+  obstacle.assign(n, 0);
   map.unknown.assign(n, 0);
   for (size_t i = 0; i < n; ++i) {
     const int8_t value = grid.cells[i];
@@ -101,7 +130,8 @@ CostMap BuildCostMap(const OccupancyGrid& grid, const CostMapOptions& options,
       obstacle[grid.geometry.Index(cell.x(), cell.y())] = 1;
     }
   }
-  const std::vector<float> squared = SquaredDistanceTransform(obstacle, width, height);
+  std::vector<float>& squared = scratch.squared;
+  SquaredDistanceTransformInto(obstacle, width, height, &squared);
   const double resolution = grid.resolution();
   map.obstacle_distance_m.resize(n);
   map.lethal.assign(n, 0);
@@ -129,7 +159,6 @@ CostMap BuildCostMap(const OccupancyGrid& grid, const CostMapOptions& options,
     if (map.unknown[i]) cost += options.unknown_cost;
     map.cost[i] = static_cast<float>(cost);
   }
-  return map;
 }
 
 }  // namespace mrslam::nav

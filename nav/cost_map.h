@@ -52,6 +52,9 @@ CostMapOptions WithRelaxedClearance(const CostMapOptions& options, double relaxa
 // returns of things the map does not have yet, like other robots) are treated as occupied.
 CostMap BuildCostMap(const OccupancyGrid& grid, const CostMapOptions& options,
                      const std::vector<Eigen::Vector2d>& extra_obstacles = {});
+// The same into *map, reusing its storage (a navigator's map, rebuilt with every new grid).
+void BuildCostMap(const OccupancyGrid& grid, const CostMapOptions& options,
+                  const std::vector<Eigen::Vector2d>& extra_obstacles, CostMap* map);
 
 }  // namespace mrslam::nav
 

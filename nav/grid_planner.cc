@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <vector>
 
 namespace mrslam::nav {
 namespace {
@@ -17,7 +17,42 @@ struct QueueEntry {
   size_t index;
   bool operator>(const QueueEntry& other) const { return priority > other.priority; }
 };
-using MinQueue = std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>>;
+
+// A binary min-heap on storage that outlives one search, with the very push_heap / pop_heap
+// calls std::priority_queue makes, so entries come out in the same order.
+class MinQueue {
+ public:
+  explicit MinQueue(std::vector<QueueEntry>* storage) : heap_(*storage) { heap_.clear(); }
+  bool empty() const { return heap_.empty(); }
+  const QueueEntry& top() const { return heap_.front(); }
+  void push(const QueueEntry& entry) {
+    heap_.push_back(entry);
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+  }
+  void pop() {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    heap_.pop_back();
+  }
+  void clear() { heap_.clear(); }
+
+ private:
+  std::vector<QueueEntry>& heap_;
+};
+
+// The searches' per-cell arrays, kept per thread and reused: on a large map, allocating them
+// afresh for every robot and round cost decide more in page faults than the search itself.
+// A search never runs inside another on one thread, so one set serves them all.
+struct SearchScratch {
+  std::vector<double> cost;
+  std::vector<int32_t> parent;
+  std::vector<uint8_t> flags;  // closed cells (A*) or targets (wavefront)
+  std::vector<QueueEntry> heap;
+};
+
+SearchScratch& ThreadScratch() {
+  thread_local SearchScratch scratch;
+  return scratch;
+}
 
 double Octile(int dx, int dy) {
   dx = std::abs(dx);
@@ -96,6 +131,25 @@ std::optional<Eigen::Vector2i> NearestTraversableCell(const CostMap& map,
   return best;
 }
 
+namespace {
+
+// The path from the start to the goal cell along the search's parent links.
+GridPath TracePath(const GridGeometry& g, const std::vector<int32_t>& parent, size_t start_index,
+                   size_t goal_index, const Eigen::Vector2d& start, double cost) {
+  GridPath path;
+  path.cost = cost;
+  for (int64_t i = static_cast<int64_t>(goal_index);
+       i >= 0 && static_cast<size_t>(i) != start_index; i = parent[i]) {
+    path.points.push_back(
+        g.CellCenter(static_cast<int>(i % g.width), static_cast<int>(i / g.width)));
+  }
+  path.points.push_back(start);
+  std::reverse(path.points.begin(), path.points.end());
+  return path;
+}
+
+}  // namespace
+
 std::optional<GridPath> PlanPath(const CostMap& map, const Eigen::Vector2d& start,
                                  const Eigen::Vector2d& goal, const GridPlannerOptions& options) {
   const GridGeometry& g = map.geometry;
@@ -112,10 +166,14 @@ std::optional<GridPath> PlanPath(const CostMap& map, const Eigen::Vector2d& star
     goal_cell = *snapped;
   }
   const size_t n = g.NumCells();
-  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
-  std::vector<int32_t> parent(n, -1);
-  std::vector<uint8_t> closed(n, 0);
-  MinQueue open;
+  SearchScratch& scratch = ThreadScratch();
+  std::vector<double>& cost = scratch.cost;
+  std::vector<int32_t>& parent = scratch.parent;
+  std::vector<uint8_t>& closed = scratch.flags;
+  cost.assign(n, std::numeric_limits<double>::infinity());
+  parent.assign(n, -1);
+  closed.assign(n, 0);
+  MinQueue open(&scratch.heap);
   const size_t start_index = g.Index(start_cell.x(), start_cell.y());
   const size_t goal_index = g.Index(goal_cell.x(), goal_cell.y());
   cost[start_index] = 0.0;
@@ -144,16 +202,7 @@ std::optional<GridPath> PlanPath(const CostMap& map, const Eigen::Vector2d& star
     }
   }
   if (!closed[goal_index]) return std::nullopt;
-  GridPath path;
-  path.cost = cost[goal_index];
-  for (int64_t i = static_cast<int64_t>(goal_index);
-       i >= 0 && static_cast<size_t>(i) != start_index; i = parent[i]) {
-    path.points.push_back(
-        g.CellCenter(static_cast<int>(i % g.width), static_cast<int>(i / g.width)));
-  }
-  path.points.push_back(start);
-  std::reverse(path.points.begin(), path.points.end());
-  return path;
+  return TracePath(g, parent, start_index, goal_index, start, cost[goal_index]);
 }
 
 float DistanceField::At(int cx, int cy) const {
@@ -211,26 +260,28 @@ void StoreCosts(const std::vector<double>& cost, double limit, DistanceField* fi
 
 }  // namespace
 
-DistanceField ComputeDistanceField(const CostMap& map, const Eigen::Vector2d& source,
-                                   const GridPlannerOptions& options,
-                                   const std::vector<Eigen::Vector2d>* targets) {
+void ComputeDistanceField(const CostMap& map, const Eigen::Vector2d& source,
+                          const GridPlannerOptions& options,
+                          const std::vector<Eigen::Vector2d>* targets, DistanceField* out) {
   const GridGeometry& g = map.geometry;
-  DistanceField field;
+  DistanceField& field = *out;
   field.geometry = g;
   field.cost_m.assign(g.NumCells(), std::numeric_limits<float>::infinity());
   const Eigen::Vector2i source_cell = g.CellOf(source);
-  if (!g.Contains(source_cell.x(), source_cell.y())) return field;
+  if (!g.Contains(source_cell.x(), source_cell.y())) return;
   const Passability pass(map, source_cell, options);
-  std::vector<double> cost(g.NumCells(), std::numeric_limits<double>::infinity());
-  MinQueue open;
+  SearchScratch& scratch = ThreadScratch();
+  std::vector<double>& cost = scratch.cost;
+  cost.assign(g.NumCells(), std::numeric_limits<double>::infinity());
+  MinQueue open(&scratch.heap);
   const size_t source_index = g.Index(source_cell.x(), source_cell.y());
   cost[source_index] = 0.0;
   open.push({0.0, source_index});
-  std::vector<uint8_t> is_target;
+  std::vector<uint8_t>& is_target = scratch.flags;
   size_t targets_left = 0;
   if (targets != nullptr) {
     targets_left = MarkTargets(g, *targets, &is_target);
-    if (targets_left == 0) open = MinQueue();
+    if (targets_left == 0) open.clear();
   }
   while (!open.empty()) {
     const QueueEntry top = open.top();
@@ -242,12 +293,19 @@ DistanceField ComputeDistanceField(const CostMap& map, const Eigen::Vector2d& so
         // Everything still queued is farther than every target: leave it at +infinity.
         field.cost_m[top.index] = static_cast<float>(top.priority * g.resolution);
         StoreCosts(cost, top.priority, &field);
-        return field;
+        return;
       }
     }
     RelaxNeighbours(g, pass, top, &cost, &open);
   }
   StoreCosts(cost, std::numeric_limits<double>::infinity(), &field);
+}
+
+DistanceField ComputeDistanceField(const CostMap& map, const Eigen::Vector2d& source,
+                                   const GridPlannerOptions& options,
+                                   const std::vector<Eigen::Vector2d>* targets) {
+  DistanceField field;
+  ComputeDistanceField(map, source, options, targets, &field);
   return field;
 }
 

@@ -56,6 +56,11 @@ struct DistanceField {
 DistanceField ComputeDistanceField(const CostMap& map, const Eigen::Vector2d& source,
                                    const GridPlannerOptions& options = {},
                                    const std::vector<Eigen::Vector2d>* targets = nullptr);
+// The same into *field, reusing its storage: callers that run one wavefront per robot keep
+// one field and save a large map's allocation each time.
+void ComputeDistanceField(const CostMap& map, const Eigen::Vector2d& source,
+                          const GridPlannerOptions& options,
+                          const std::vector<Eigen::Vector2d>* targets, DistanceField* field);
 
 // The traversable cell nearest to `cell` within `radius_cells` (Chebyshev rings, then
 // Euclidean nearest among them), or nullopt.

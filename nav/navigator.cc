@@ -55,7 +55,7 @@ void Navigator::UpdateMap(const OccupancyGrid& map) {
   map_ = map;
   has_map_ = !map_.empty();
   if (!has_map_) return;
-  cost_map_ = BuildCostMap(map_, options_.cost_map);
+  BuildCostMap(map_, options_.cost_map, {}, &cost_map_);
   mapkno_ = KnownShare(map_);
   map_changed_ = true;
 }
