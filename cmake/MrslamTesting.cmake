@@ -51,7 +51,8 @@ function(mrslam_add_catch_test name area)
     MRSLAM_BINARY_DIR="${CMAKE_BINARY_DIR}")
   catch_discover_tests(${name}
     TEST_PREFIX "${area}."
-    TEST_SPEC "*"
+    # Hidden test cases (tag [.]) are opt-in: their folder registers them by hand under a label.
+    TEST_SPEC "~[.]"
     # A test spec that matches no test case (a name CMake split, say) fails instead of passing.
     EXTRA_ARGS -w NoTests
     PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "${MRSLAM_SKIP_REGEX}")
