@@ -625,6 +625,7 @@ Rigid2 RunMonitor::WorldFromMap(const std::string& map) const {
 }
 
 nlohmann::json RunMonitor::FrontiersJson() const {
+  if (frontier_sets_.empty()) return nullptr;  // no decide in this run (wander, log robots)
   int64_t newest = 0;
   for (const auto& [map, set] : frontier_sets_) newest = std::max(newest, set.utime);
   int offered = 0;

@@ -60,6 +60,8 @@ TEST_CASE("wander run on the small scenario writes a complete report") {
         201 + r["sim"]["resent_ticks"].get<int>());
   CHECK(r["lcm_url"].get<std::string>().find("ttl=0") != std::string::npos);
   CHECK(fs::exists(run.out_dir + "/logs/sim.log"));
+  // No decide ran: there is no last round to report frontiers of.
+  CHECK(r["frontiers_at_end"].is_null());
 }
 
 TEST_CASE("two lockstep runs with the same seed end in the same poses") {
