@@ -99,7 +99,7 @@ bool WriteCoverageCsv(const nlohmann::json& report, const std::string& csv_path)
 void WriteCpuTable(const nlohmann::json& report, std::ostream& md) {
   md << "## CPU\n\n"
      << Number(report.value("cpu_s", nlohmann::json()), 1, " s") << " of CPU in all, for "
-     << Number(report["sim_time_s"], 1, " s")
+     << Number(Field(report, "sim_time_s"), 1, " s")
      << " of simulated time.\n\n| process | CPU | restarts | exit code |\n|---|---|---|---|\n";
   const nlohmann::json sim = report.value("sim", nlohmann::json::object());
   md << "| sim | " << Number(sim.value("cpu_s", nlohmann::json()), 1, " s") << " | – | "
@@ -164,20 +164,20 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   md << "# mrslam run: " << report.value("scenario", "?") << "\n\n";
   md << "Seed " << report.value("seed", 0) << ", controller `" << report.value("controller", "?")
      << "`, ended by **" << report.value("end_reason", "?") << "** at "
-     << Number(report["sim_time_s"], 1, " s") << " of simulated time ("
-     << Number(report["wall_time_s"], 1, " s") << " wall, "
-     << Number(report["realtime_factor"], 1, "×") << " real time).\n\n";
+     << Number(Field(report, "sim_time_s"), 1, " s") << " of simulated time ("
+     << Number(Field(report, "wall_time_s"), 1, " s") << " wall, "
+     << Number(Field(report, "realtime_factor"), 1, "×") << " real time).\n\n";
   if (fs::exists(fs::path(dir) / "final.png")) md << "![final state](final.png)\n\n";
   md << "| figure | value |\n|---|---|\n";
   md << "| finished | " << (report.value("finished", false) ? "yes" : "no") << " |\n";
-  md << "| exploration time | " << Number(report["exploration_time_s"], 1, " s") << " |\n";
-  md << "| T90 (90 % of the reachable free area known) | " << Number(report["t90_s"], 1, " s")
-     << " |\n";
-  md << "| coverage at the end | " << Number(report["coverage"], 1, " %", 100.0) << " |\n";
+  md << "| exploration time | " << Number(Field(report, "exploration_time_s"), 1, " s") << " |\n";
+  md << "| T90 (90 % of the reachable free area known) | "
+     << Number(Field(report, "t90_s"), 1, " s") << " |\n";
+  md << "| coverage at the end | " << Number(Field(report, "coverage"), 1, " %", 100.0) << " |\n";
   md << "| coverage of every free cell joined to a start (older figure) | "
      << Number(report.value("coverage_connected_free", nlohmann::json()), 1, " %", 100.0) << " |\n";
-  md << "| reconstruction error | " << Number(report["reconstruction_error_m"], 1, " cm", 100.0)
-     << " |\n";
+  md << "| reconstruction error | "
+     << Number(Field(report, "reconstruction_error_m"), 1, " cm", 100.0) << " |\n";
   const nlohmann::json merge = report.value("merge", nlohmann::json::object());
   md << "| merges accepted / attempts | " << merge.value("accepted", 0) << " / "
      << merge.value("attempts", 0) << " |\n";
