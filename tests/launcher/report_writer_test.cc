@@ -76,19 +76,26 @@ TEST_CASE("coverage csv holds the series with a column per robot") {
   CHECK_FALSE(WriteCoverageCsv(report, "/nonexistent/never_written.csv"));
 }
 
+// The report.md that WriteMarkdownReport writes for `report`, in a folder of this process's own.
+std::string MarkdownOf(const nlohmann::json& report, const std::string& tag) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("mrslam_report_writer_" + tag + "_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  WriteMarkdownReport(report, dir.string());
+  std::ifstream in(dir / "report.md");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove_all(dir);
+  return text;
+}
+
 TEST_CASE("the markdown report of a run that ended early shows missing robot fields as dashes") {
   // A crashed simulator leaves the robots with a name only.
   const nlohmann::json report = {
       {"scenario", "small"},
       {"end_reason", "sim_failed"},
       {"robots", {{{"name", "Jade"}}, {{"name", "Luna"}, {"state", nullptr}}}}};
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / "mrslam_report_writer_early_end";
-  std::filesystem::create_directories(dir);
-  WriteMarkdownReport(report, dir.string());
-  std::ifstream in(dir / "report.md");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::filesystem::remove_all(dir);
+  const std::string text = MarkdownOf(report, "early_end");
   CHECK(text.find("| Jade | – | – | – | – | no | – | – |") != std::string::npos);
   CHECK(text.find("| Luna | – |") != std::string::npos);
 }
@@ -106,14 +113,7 @@ TEST_CASE("the markdown report lists the frontiers left at the end with why") {
                                       {"size_m", 0.6},
                                       {"world_x", 7.25},
                                       {"world_y", 5.1}}}}}}};
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      ("mrslam_report_writer_frontiers_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  WriteMarkdownReport(report, dir.string());
-  std::ifstream in(dir / "report.md");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::filesystem::remove_all(dir);
+  const std::string text = MarkdownOf(report, "frontiers");
   CHECK(text.find("offered 0 frontier(s) and left 1") != std::string::npos);
   CHECK(text.find("| Jade_Luna | too_narrow | 0.60 m | 7.25, 5.10 |") != std::string::npos);
 }
