@@ -102,6 +102,7 @@ std::vector<double> MarkerSizes(size_t count, const std::vector<int>& sizes, dou
 void RunView::SetFrontiers(const std::string& map, const std::vector<Eigen::Vector2d>& centroids,
                            const std::vector<int>& sizes, double resolution, double t) {
   FrontierSet set;
+  set.map = map;
   set.t = t;
   set.centroids = centroids;
   set.sizes_m = MarkerSizes(centroids.size(), sizes, resolution);
@@ -112,6 +113,7 @@ void RunView::SetLeftFrontiers(const std::string& map,
                                const std::vector<Eigen::Vector2d>& centroids,
                                const std::vector<int>& sizes, double resolution) {
   FrontierSet& set = frontiers_[map];
+  set.map = map;
   set.left_centroids = centroids;
   // At least the robot's size, so that a left frontier stays visible next to a robot.
   set.left_sizes_m = MarkerSizes(centroids.size(), sizes, resolution);
@@ -176,12 +178,12 @@ std::vector<std::string> RunView::HeaderLines(double t) const {
   std::snprintf(time, sizeof(time), "t = %.1f s", t);
   first << time;
   // Next to the time, where a long line is not cut: the second line ends in the last attempt.
-  Scene marks;
-  AddFrontierMarks(&marks);
-  if (!marks.left_frontiers.empty()) {
-    first << "   frontiers: " << marks.frontiers.size() << " live, " << marks.left_frontiers.size()
-          << " left (crossed rings)";
+  size_t live = 0, left = 0;
+  for (const FrontierSet* set : CurrentFrontierSets()) {
+    live += set->centroids.size();
+    left += set->left_centroids.size();
   }
+  if (left > 0) first << "   frontiers: " << live << " live, " << left << " left (crossed rings)";
   for (const RunRobot& r : robots_) first << "   " << r.name << ": " << tracks_.at(r.name).state;
 
   std::ostringstream second;
@@ -202,13 +204,21 @@ std::vector<std::string> RunView::HeaderLines(double t) const {
   return {first.str(), second.str()};
 }
 
-// The frontier sets not older than the newest by frontier_max_age_s, placed in the world.
-void RunView::AddFrontierMarks(Scene* scene) const {
+std::vector<const RunView::FrontierSet*> RunView::CurrentFrontierSets() const {
   double newest = -1e300;
   for (const auto& [map, set] : frontiers_) newest = std::max(newest, set.t);
+  std::vector<const FrontierSet*> current;
   for (const auto& [map, set] : frontiers_) {
-    if (set.t < newest - options_.frontier_max_age_s) continue;
-    const Rigid2 world_from_map = WorldFromMap(map);
+    if (set.t >= newest - options_.frontier_max_age_s) current.push_back(&set);
+  }
+  return current;
+}
+
+// The current frontier sets, placed in the world.
+void RunView::AddFrontierMarks(Scene* scene) const {
+  for (const FrontierSet* current : CurrentFrontierSets()) {
+    const FrontierSet& set = *current;
+    const Rigid2 world_from_map = WorldFromMap(set.map);
     const auto place = [&](const std::vector<Eigen::Vector2d>& centroids,
                            const std::vector<double>& sizes_m, const Color& color,
                            std::vector<PointMark>* marks) {

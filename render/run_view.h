@@ -89,6 +89,7 @@ class RunView {
     std::string state = "waiting";
   };
   struct FrontierSet {
+    std::string map;  // its key in frontiers_, the frame it is in
     std::vector<Eigen::Vector2d> centroids;
     std::vector<double> sizes_m;
     std::vector<Eigen::Vector2d> left_centroids;
@@ -98,6 +99,8 @@ class RunView {
   RobotTrack* Track(const std::string& robot);
   const RunRobot* Robot(const std::string& name) const;
   std::string ReferenceOf(const std::string& group) const;
+  // The frontier sets not older than the newest by frontier_max_age_s.
+  std::vector<const FrontierSet*> CurrentFrontierSets() const;
   void AddFrontierMarks(Scene* scene) const;
 
   std::vector<RunRobot> robots_;
