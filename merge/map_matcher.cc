@@ -43,6 +43,8 @@ const char* RejectReasonName(RejectReason reason) {
       return "small_overlap";
     case RejectReason::kInconsistentOverlap:
       return "inconsistent_overlap";
+    case RejectReason::kAmbiguous:
+      return "ambiguous";
     case RejectReason::kLowConfidence:
       return "low_confidence";
   }

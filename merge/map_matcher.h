@@ -20,6 +20,7 @@ enum class RejectReason {
   kLowSimilarity,        // the best transform's overlap similarity is below the threshold
   kSmallOverlap,         // too few cells known in both maps under the transform
   kInconsistentOverlap,  // walls of one map land in free space of the other
+  kAmbiguous,            // a shifted transform fits as well (a corridor, repeated doors)
   kLowConfidence,        // feature baseline: inliers / (8 + 0.3 matches) too low
 };
 const char* RejectReasonName(RejectReason reason);
@@ -39,6 +40,8 @@ struct MergeResult {
   int candidates = 0;
   int overlap_cells = 0;        // sampled cells known in both maps
   double wall_agreement = 0.0;  // fraction of walls landing on walls (consistency check)
+  // The uniqueness check's least loss of net wall support over its shifts (-1: not run).
+  int distinguishing_walls = -1;
   // The stage whose estimate this is: "paper" (or the matcher's name), "fallback" or "dense".
   std::string stage;
   double confidence = 0.0;  // feature baseline only

@@ -48,6 +48,9 @@ struct OnlineMergerOptions {
     PaperMatcherOptions v;
     v.accept_similarity = 0.8;
     v.consistency.min_wall_agreement = 0.6;  // drift displaces walls of large maps
+    // A held transform was pinned when it was taken; drift, not a corridor, is what
+    // lowers its support later.
+    v.uniqueness.enabled = false;
     return v;
   }();
   FusionOptions fusion;

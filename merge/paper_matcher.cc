@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "merge/classified_grid.h"
@@ -214,6 +215,43 @@ WallCheck CheckWalls(const std::vector<float>& wx, const std::vector<float>& wy,
   return check;
 }
 
+// The net wall support of `from` under the transform: walls on walls of `to` minus walls in
+// its free space (every `step`-th wall).
+int NetWallSupport(const std::vector<float>& wx, const std::vector<float>& wy, size_t step,
+                   const ClassifiedGrid& to, const DistanceField& to_distance, const Pose& pose,
+                   double tolerance) {
+  int support = 0;
+  for (size_t i = 0; i < wx.size(); i += step) {
+    const int x = RoundToInt(pose.X(wx[i], wy[i]));
+    const int y = RoundToInt(pose.Y(wx[i], wy[i]));
+    if (to.AtOr(x, y) == kClassUnknown) continue;
+    support += to_distance.At(x, y) <= tolerance ? 1 : -1;
+  }
+  return support;
+}
+
+// The least loss of net support when the transform is shifted (in A's frame) by each of the
+// options' distances along 8 directions, scaled back to every wall.
+int DistinguishingWalls(const std::vector<float>& wx, const std::vector<float>& wy,
+                        const ClassifiedGrid& to, const DistanceField& to_distance,
+                        const Pose& pose, double tolerance, const UniquenessOptions& options) {
+  const size_t step =
+      std::max<size_t>(1, wx.size() / static_cast<size_t>(std::max(1, options.max_walls)));
+  const int at_pose = NetWallSupport(wx, wy, step, to, to_distance, pose, tolerance);
+  int least = std::numeric_limits<int>::max();
+  for (const int cells : options.shift_cells) {
+    for (int k = 0; k < 8; ++k) {
+      const double angle = k * M_PI / 4.0;
+      Pose shifted = pose;
+      shifted.tx += cells * std::cos(angle);
+      shifted.ty += cells * std::sin(angle);
+      least = std::min(least,
+                       at_pose - NetWallSupport(wx, wy, step, to, to_distance, shifted, tolerance));
+    }
+  }
+  return least == std::numeric_limits<int>::max() ? 0 : least * static_cast<int>(step);
+}
+
 void WallCells(const ClassifiedGrid& g, std::vector<float>* wx, std::vector<float>* wy) {
   for (int y = g.min_y; y <= g.max_y; ++y) {
     const uint8_t* row = g.cells.data() + static_cast<size_t>(y) * g.width;
@@ -405,6 +443,16 @@ class PairJudge {
       Reject(RejectReason::kInconsistentOverlap,
              Format("walls agree at %.3f, below %.3f: walls land in free space", r->wall_agreement,
                     co.min_wall_agreement),
+             r);
+    }
+    if (!r->accepted || !options_.uniqueness.enabled) return;
+    r->distinguishing_walls = DistinguishingWalls(check_bx_, check_by_, a_, dist_a_, pose,
+                                                  co.wall_tolerance, options_.uniqueness);
+    if (r->distinguishing_walls < options_.uniqueness.min_distinguishing_walls) {
+      Reject(RejectReason::kAmbiguous,
+             Format("a shifted transform loses only %g wall cells (need %g): the overlap does "
+                    "not pin it",
+                    r->distinguishing_walls, options_.uniqueness.min_distinguishing_walls),
              r);
     }
   }
@@ -896,6 +944,7 @@ PaperMatcherOptions PaperMatcherOptions::PaperExact() {
   o.ransac.confidence = 0.0;
   o.subcell_refinement = false;
   o.consistency.enabled = false;
+  o.uniqueness.enabled = false;
   return o;
 }
 

@@ -46,6 +46,18 @@ struct OverlapConsistencyOptions {
   StructuralWallOptions structural;
 };
 
+// Improvement: a transform must be pinned in every direction. B is shifted by each of
+// `shift_cells` along 8 directions; each shift must lose at least min_distinguishing_walls of
+// B's net wall support (walls on A's walls minus walls in A's free space). An overlap that is
+// one featureless corridor, or a row of like doors, fits as well further along, and such a
+// pair waits until the maps show where the corridor ends.
+struct UniquenessOptions {
+  bool enabled = true;
+  std::vector<int> shift_cells = {6, 12, 24, 48};
+  int min_distinguishing_walls = 30;  // wall cells, at full resolution
+  int max_walls = 8000;               // B's walls used, evenly subsampled
+};
+
 struct PaperMatcherOptions {
   CornerDetectorOptions corners;
   CylindricalDescriptorOptions descriptor;
@@ -67,6 +79,7 @@ struct PaperMatcherOptions {
   int refinement_iterations = 8;
   int refinement_points = 4000;
   OverlapConsistencyOptions consistency;
+  UniquenessOptions uniqueness;
   // Hypotheses are verified best first; stop at the first accepted one.
   bool stop_at_first_accepted = true;
 

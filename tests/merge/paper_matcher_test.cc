@@ -55,6 +55,7 @@ TEST_CASE("paper-exact configuration is the paper's, with every improvement off"
   CHECK(o.ransac.orientation_tolerance_deg == 0.0);
   CHECK_FALSE(o.subcell_refinement);
   CHECK_FALSE(o.consistency.enabled);
+  CHECK_FALSE(o.uniqueness.enabled);
   // Its decisions follow its thresholds alone.
   const PaperMatcher matcher(o, "paper-exact");
   for (const double theta : {63.0, 150.0}) {
@@ -191,6 +192,72 @@ TEST_CASE("unequal resolutions and origins are matched on the finer grid") {
   }
   CHECK(worst < 0.12);
   CHECK(AngleErrorDeg(estimate.frame_b_to_a, truth_frame) < 1.0);
+}
+
+// A corridor 360 cells long between walls at rows 20 and 40, outside unknown; with
+// `rooms`, two doors in the top wall open into rooms behind it.
+OccupancyGrid CorridorMap(bool rooms) {
+  GridGeometry g;
+  g.width = 400;
+  g.height = 60;
+  OccupancyGrid map(g);
+  for (int x = 20; x < 380; ++x) {
+    map.at(x, 20) = kCellOccupied;
+    map.at(x, 40) = kCellOccupied;
+    for (int y = 21; y < 40; ++y) map.at(x, y) = kCellFree;
+  }
+  if (!rooms) return map;
+  for (const int door : {150, 230}) {
+    for (int x = door - 15; x <= door + 15; ++x) {
+      map.at(x, 4) = kCellOccupied;
+      for (int y = 5; y < 20; ++y) map.at(x, y) = kCellFree;
+    }
+    for (int y = 4; y < 20; ++y) {
+      map.at(door - 15, y) = kCellOccupied;
+      map.at(door + 15, y) = kCellOccupied;
+    }
+    for (int x = door - 9; x <= door + 9; ++x) map.at(x, 20) = kCellFree;
+  }
+  return map;
+}
+
+// Cells [x0, x0 + width) of every row: B's map of the corridor's middle, ends not seen.
+OccupancyGrid Columns(const OccupancyGrid& map, int x0, int width) {
+  GridGeometry g = map.geometry;
+  g.width = width;
+  OccupancyGrid part(g);
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < width; ++x) part.at(x, y) = map.at(x0 + x, y);
+  }
+  return part;
+}
+
+TEST_CASE("a transform the overlap does not pin along a corridor is rejected as ambiguous") {
+  const bool rooms = GENERATE(false, true);
+  const OccupancyGrid a = CorridorMap(rooms);
+  const OccupancyGrid b = Columns(a, 100, 200);
+  const PaperMatcher matcher;
+  for (const double shift : {0.0, 10.0, 30.0}) {
+    const MergeResult r = matcher.Verify(a, b, Rigid2(100.0 + shift, 0.0, 0.0));
+    INFO("rooms " << rooms << " shift " << shift << ": " << RejectReasonName(r.reason) << " "
+                  << r.detail);
+    CHECK(r.wall_agreement > (rooms && shift > 0 ? 0.0 : 0.99));
+    if (!rooms) {
+      // Every shift along the bare corridor fits as well as the truth.
+      CHECK(r.reason == RejectReason::kAmbiguous);
+      CHECK(r.distinguishing_walls < matcher.options().uniqueness.min_distinguishing_walls);
+    } else if (shift == 0.0) {
+      // The rooms' side walls and the door jambs pin it.
+      CHECK(r.accepted);
+      CHECK(r.distinguishing_walls >= matcher.options().uniqueness.min_distinguishing_walls);
+    } else {
+      CHECK_FALSE(r.accepted);
+    }
+  }
+  // Without the check, 30 cells along the corridor passes the other tests, rooms or not.
+  PaperMatcherOptions unchecked;
+  unchecked.uniqueness.enabled = false;
+  CHECK(PaperMatcher(unchecked).Verify(a, b, Rigid2(130.0, 0.0, 0.0)).accepted);
 }
 
 }  // namespace
