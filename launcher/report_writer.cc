@@ -114,6 +114,33 @@ void WriteCpuTable(const nlohmann::json& report, std::ostream& md) {
   md << "\n";
 }
 
+// Which participant holds the lockstep clock up: a tick's wall time is the owner's step plus
+// the wait for the slowest acknowledgement. Absent when the run was not lockstep.
+void WriteLockstepTable(const nlohmann::json& report, std::ostream& md) {
+  const nlohmann::json& lockstep = Field(Field(report, "sim"), "lockstep");
+  const double ticks = Field(lockstep, "ticks").is_number() ? lockstep["ticks"].get<double>() : 0;
+  if (ticks <= 0) return;
+  const double wait_s =
+      Field(lockstep, "wait_s").is_number() ? lockstep["wait_s"].get<double>() : 0;
+  md << "## Lockstep clock\n\n"
+     << Number(ticks, 0) << " ticks: " << Number(wait_s, 1, " s") << " of wall time waiting for "
+     << "acknowledgements (" << Number(wait_s / ticks * 1e3, 1, " ms") << " per tick), "
+     << Number(Field(lockstep, "owner_s"), 1, " s") << " in the clock owner's own steps.\n\n"
+     << "| participant | median ack | 95th percentile | last to acknowledge |\n"
+     << "|---|---|---|---|\n";
+  std::vector<nlohmann::json> participants;
+  for (const auto& p : Field(lockstep, "participants")) participants.push_back(p);
+  std::stable_sort(participants.begin(), participants.end(), [](const auto& x, const auto& y) {
+    return x.value("last_share", 0.0) > y.value("last_share", 0.0);
+  });
+  for (const auto& p : participants) {
+    md << "| " << p.value("name", "?") << " | " << Number(Field(p, "median_ms"), 1, " ms") << " | "
+       << Number(Field(p, "p95_ms"), 1, " ms") << " | "
+       << Number(Field(p, "last_share"), 0, " % of ticks", 100.0) << " |\n";
+  }
+  md << "\n";
+}
+
 void WriteRobotTable(const nlohmann::json& report, std::ostream& md) {
   md << "| robot | state | distance | ATE RMSE | own coverage | in global map | placement error "
         "| map kB/s | time near its start |\n"
@@ -198,6 +225,7 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   WriteFrontiersLeft(report, md);
   if (have_plot) md << "## Coverage over time\n\n![coverage](coverage.png)\n\n";
   WriteCpuTable(report, md);
+  WriteLockstepTable(report, md);
   md << "The coverage series is also in `coverage.csv` (t_s, then the team's and each robot's "
         "coverage as fractions of the reachable free area).\n\n";
   md << "Maps: `maps/` holds each robot's final map and the merged map (map_server pairs) and "

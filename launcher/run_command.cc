@@ -751,7 +751,8 @@ nlohmann::json BuildReport(const RunArgs& args, const RunPlan& plan, const RunOu
       {"resent_ticks", sim_summary.value("resent_ticks", 0)},
       {"dropped_participants", sim_summary.value("dropped_participants", nlohmann::json::array())},
       {"exit_code", outcome.sim_exit},
-      {"cpu_s", outcome.sim_cpu_s}};
+      {"cpu_s", outcome.sim_cpu_s},
+      {"lockstep", sim_summary.value("lockstep", nlohmann::json(nullptr))}};
   report["processes_ended_early"] = outcome.ended_early;
   report["processes"] = outcome.processes;
   report["launcher_cpu_s"] = outcome.launcher_cpu_s;

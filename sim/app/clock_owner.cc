@@ -59,6 +59,20 @@ nlohmann::json ClockOwnerSummary(const std::string& end_reason, double sim_time_
   summary["foreign_messages"] = node.counters().foreign_run;
   summary["decode_errors"] = node.counters().decode_errors;
   summary["wrong_robot_messages"] = node.counters().wrong_robot;
+  const LockstepTimingSummary timing = clock.timing().Summary();
+  nlohmann::json participants = nlohmann::json::array();
+  for (const ParticipantTiming& p : timing.participants) {
+    participants.push_back({{"name", p.name},
+                            {"acks", p.acks},
+                            {"median_ms", p.median_ms},
+                            {"p95_ms", p.p95_ms},
+                            {"total_s", p.total_s},
+                            {"last_share", p.last_share}});
+  }
+  summary["lockstep"] = {{"ticks", timing.ticks},
+                         {"wait_s", timing.wait_s},
+                         {"owner_s", timing.owner_s},
+                         {"participants", participants}};
   return summary;
 }
 

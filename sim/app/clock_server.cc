@@ -31,7 +31,9 @@ ClockServer::ClockServer(const ClockServerOptions& options, lcmio::Node* node)
                                           });
   node_->Subscribe<mrslam::clock_ack_t>(lcmio::kClockAckChannel,
                                         [this](const mrslam::clock_ack_t& ack) {
-                                          barrier_.Ack(ack.participant, ack.tick, WallSeconds());
+                                          const double now = WallSeconds();
+                                          barrier_.Ack(ack.participant, ack.tick, now);
+                                          timing_.Ack(ack.participant, ack.tick, now);
                                         });
 }
 
@@ -84,7 +86,9 @@ void ClockServer::PublishTick(int64_t tick, int64_t utime, bool lockstep) {
 // published again every resend period, so a lost tick or ack only costs time.
 bool ClockServer::AwaitAcks(int64_t tick, int64_t utime) {
   constexpr double kResendPeriodS = 0.25;
-  barrier_.OpenTick(tick, WallSeconds());
+  const double opened = WallSeconds();
+  barrier_.OpenTick(tick, opened);
+  timing_.Open(tick, opened);
   PublishTick(tick, utime, true);
   double last_sent = WallSeconds();
   while (!barrier_.Ready()) {
@@ -102,6 +106,7 @@ bool ClockServer::AwaitAcks(int64_t tick, int64_t utime) {
       last_sent = now;
     }
   }
+  timing_.Close(WallSeconds());
   return true;
 }
 

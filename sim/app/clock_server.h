@@ -7,6 +7,7 @@
 
 #include "lcmio/node.h"
 #include "sim/clock/lockstep_barrier.h"
+#include "sim/clock/lockstep_timing.h"
 
 namespace mrslam::sim {
 
@@ -35,6 +36,8 @@ class ClockServer {
 
   int64_t resent_ticks() const { return resent_ticks_; }
   const std::vector<std::string>& dropped() const { return dropped_; }
+  // Lockstep mode: where the wall time went, per tick and per participant.
+  const LockstepTiming& timing() const { return timing_; }
 
  private:
   void OnParticipant(const std::string& name, bool hello);
@@ -45,6 +48,7 @@ class ClockServer {
   ClockServerOptions options_;
   lcmio::Node* node_;
   LockstepBarrier barrier_;
+  LockstepTiming timing_;
   double wall_start_ = -1.0;
   int64_t resent_ticks_ = 0;
   std::vector<std::string> dropped_;

@@ -44,6 +44,19 @@ TEST_CASE("wander run on the small scenario writes a complete report") {
   CHECK(r["wall_time_s"].get<double>() > 0.0);
   CHECK(r["sim"]["ticks"] == 201);
   CHECK(r["sim"]["dropped_participants"].empty());
+  // Every tick's wait is timed, and each participant acknowledged every tick it was asked.
+  const nlohmann::json& lockstep = r["sim"]["lockstep"];
+  CHECK(lockstep["ticks"] == 201);
+  CHECK(lockstep["wait_s"].get<double>() > 0.0);
+  CHECK(lockstep["wait_s"].get<double>() < r["wall_time_s"].get<double>());
+  double last_shares = 0.0;
+  for (const auto& p : lockstep["participants"]) {
+    INFO("participant " << p["name"]);
+    CHECK(p["acks"].get<int>() > 150);
+    CHECK(p["p95_ms"].get<double>() >= p["median_ms"].get<double>());
+    last_shares += p["last_share"].get<double>();
+  }
+  CHECK(last_shares == Approx(1.0));
   REQUIRE(r["robots"].size() == 3);
   for (const auto& robot : r["robots"]) {
     INFO("robot " << robot["name"]);

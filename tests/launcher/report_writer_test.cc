@@ -118,6 +118,27 @@ TEST_CASE("the markdown report lists the frontiers left at the end with why") {
   CHECK(text.find("| Jade_Luna | too_narrow | 0.60 m | 7.25, 5.10 |") != std::string::npos);
 }
 
+TEST_CASE("the markdown report names what holds the lockstep clock up, slowest first") {
+  nlohmann::json report = {{"scenario", "office"}, {"robots", nlohmann::json::array()}};
+  CHECK(MarkdownOf(report, "no_lockstep").find("Lockstep clock") == std::string::npos);
+  report["sim"] = {
+      {"lockstep",
+       {{"ticks", 100},
+        {"wait_s", 2.0},
+        {"owner_s", 0.5},
+        {"participants",
+         {{{"name", "nav_Jade"}, {"median_ms", 3.0}, {"p95_ms", 6.0}, {"last_share", 0.1}},
+          {{"name", "slam_Jade"}, {"median_ms", 12.5}, {"p95_ms", 30.0}, {"last_share", 0.7}}}}}}};
+  const std::string text = MarkdownOf(report, "lockstep");
+  CHECK(text.find("100 ticks: 2.0 s of wall time waiting for acknowledgements (20.0 ms per "
+                  "tick), 0.5 s in the clock owner's own steps.") != std::string::npos);
+  const size_t slam = text.find("| slam_Jade | 12.5 ms | 30.0 ms | 70 % of ticks |");
+  const size_t nav = text.find("| nav_Jade | 3.0 ms | 6.0 ms | 10 % of ticks |");
+  REQUIRE(slam != std::string::npos);
+  REQUIRE(nav != std::string::npos);
+  CHECK(slam < nav);
+}
+
 TEST_CASE("plot ticks are 1, 2 or 5 times a power of ten and cover the range") {
   CHECK(NiceTicks(150.0, 8) == std::vector<double>{0, 20, 40, 60, 80, 100, 120, 140});
   CHECK(NiceTicks(100.0, 5) == std::vector<double>{0, 20, 40, 60, 80, 100});

@@ -1,1 +1,1 @@
-mrslam_add_catch_test(sim_clock_test sim SOURCES lockstep_barrier_test.cc LIBS mrslam::sim_clock)
+mrslam_add_catch_test(sim_clock_test sim SOURCES lockstep_barrier_test.cc lockstep_timing_test.cc LIBS mrslam::sim_clock)
