@@ -240,7 +240,7 @@ struct Row {
 };
 
 // Team sizes per scenario: numbers, or "team" for each scenario's own robots; sizes a
-// scenario has no robots for are skipped.
+// scenario has no robots for are skipped, with a word on stderr.
 std::vector<int> TeamSizes(const std::vector<std::string>& tokens, const BenchScenario& s) {
   std::vector<int> sizes;
   for (const std::string& token : tokens) {
@@ -255,8 +255,10 @@ std::vector<int> TeamSizes(const std::vector<std::string>& tokens, const BenchSc
       }
       if (n < 1 || n > 8) throw InputError("--robots: counts are 1 to 8, or 'team'");
     }
-    if (n <= static_cast<int>(s.robots.size()) &&
-        std::find(sizes.begin(), sizes.end(), n) == sizes.end()) {
+    if (n > static_cast<int>(s.robots.size())) {
+      std::cerr << "mrslam-bench-explore: " << s.name << " has " << s.robots.size()
+                << " robot(s); " << n << " skipped\n";
+    } else if (std::find(sizes.begin(), sizes.end(), n) == sizes.end()) {
       sizes.push_back(n);
     }
   }
@@ -499,8 +501,9 @@ int main(int argc, char** argv) {
     if (mode == "system") fs::create_directories(work_dir);
     std::vector<Task> tasks;
     for (const BenchScenario& s : scenarios) {
+      const std::vector<int> sizes = TeamSizes(robot_counts, s);
       for (const decide::Policy policy : policy_list) {
-        for (const int n : TeamSizes(robot_counts, s)) {
+        for (const int n : sizes) {
           for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
             tasks.push_back({&s, policy, n, seed, {}});
           }
