@@ -103,13 +103,20 @@ double RunEvaluator::ConnectedFreeCoverage(const std::vector<PlacedGrid>& maps) 
 double RunEvaluator::KnownShare(const std::vector<Eigen::Vector2d>& points,
                                 const std::vector<PlacedGrid>& maps) {
   if (points.empty()) return 0.0;
-  std::vector<Rigid2> world_to_grid;
-  for (const auto& m : maps) world_to_grid.push_back(m.grid_to_world.inverse());
+  // Each map's rotation as a matrix once: Rigid2's operator* takes a sine and a cosine per
+  // point, which was most of the launcher's CPU. The same products, so the same cells.
+  std::vector<Eigen::Matrix2d> rotation;
+  std::vector<Eigen::Vector2d> translation;
+  for (const auto& m : maps) {
+    const Rigid2 world_to_grid = m.grid_to_world.inverse();
+    rotation.push_back(world_to_grid.rotation().toRotationMatrix());
+    translation.push_back(world_to_grid.translation());
+  }
   size_t known = 0;
   for (const Eigen::Vector2d& point : points) {
     for (size_t i = 0; i < maps.size(); ++i) {
       const OccupancyGrid& grid = *maps[i].grid;
-      const Eigen::Vector2i c = grid.geometry.CellOf(world_to_grid[i] * point);
+      const Eigen::Vector2i c = grid.geometry.CellOf(rotation[i] * point + translation[i]);
       if (grid.ValueOr(c.x(), c.y()) >= 0) {
         ++known;
         break;
