@@ -42,7 +42,7 @@ bool BestForwardArc(const LocalController& controller, const ArcGoal& goal, doub
     const double v = cap * iv / o.linear_samples;
     for (int iw = 0; iw < o.angular_samples; ++iw) {
       const double w = -o.max_angular + 2.0 * o.max_angular * iw / (o.angular_samples - 1);
-      const double clearance = controller.ArcClearance(v, w, goal.near);
+      const double clearance = controller.ArcClearance(v, w, goal.near, min_clearance);
       if (clearance < min_clearance) continue;
       // Score the arc at the time it covers the carrot distance (or the horizon).
       const double t = std::min(o.horizon_s, goal.carrot_distance / std::max(v, 1e-3));
@@ -111,9 +111,10 @@ Eigen::Vector2d LocalController::Carrot(const std::vector<Eigen::Vector2d>& path
   return path.back();
 }
 
-double LocalController::ArcClearance(double v, double w,
-                                     const std::vector<Eigen::Vector2d>& points) const {
+double LocalController::ArcClearance(double v, double w, const std::vector<Eigen::Vector2d>& points,
+                                     double stop_below) const {
   double clearance_sq = std::numeric_limits<double>::infinity();
+  const double stop_sq = stop_below > 0.0 ? stop_below * stop_below : 0.0;
   const int steps =
       std::max(1, static_cast<int>(std::ceil(options_.horizon_s / options_.sim_step_s)));
   for (int s = 1; s <= steps; ++s) {
@@ -123,6 +124,7 @@ double LocalController::ArcClearance(double v, double w,
       const double dy = p.y() - pose.y();
       clearance_sq = std::min(clearance_sq, dx * dx + dy * dy);
     }
+    if (clearance_sq < stop_sq) break;
   }
   return std::sqrt(clearance_sq);
 }
@@ -206,7 +208,7 @@ ControllerResult LocalController::Crawl(
   }
   const double needed =
       std::min(options_.robot_radius_m + options_.squeeze_safety_m, clearance_now - 1e-6);
-  if (ArcClearance(v, w, unmapped_points_robot) < needed) {
+  if (ArcClearance(v, w, unmapped_points_robot, needed) < needed) {
     result.blocked = true;
     return result;
   }

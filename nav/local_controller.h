@@ -81,8 +81,11 @@ class LocalController {
                          const std::vector<Eigen::Vector2d>& unmapped_points_robot) const;
 
   // Smallest distance from the robot's centre, moving along arc (v, w) for the horizon (from
-  // the first step on), to any of `points` (robot frame). +inf when there are none.
-  double ArcClearance(double v, double w, const std::vector<Eigen::Vector2d>& points) const;
+  // the first step on), to any of `points` (robot frame). +inf when there are none. Once it
+  // is below `stop_below` it returns at once, with some distance below that: callers that
+  // only reject such arcs need no more (the arc checks are most of nav's CPU).
+  double ArcClearance(double v, double w, const std::vector<Eigen::Vector2d>& points,
+                      double stop_below = 0.0) const;
 
   // The point `lookahead` metres along the path past the projection of `position`.
   static Eigen::Vector2d Carrot(const std::vector<Eigen::Vector2d>& path,

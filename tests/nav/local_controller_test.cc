@@ -193,5 +193,17 @@ TEST_CASE("nav local controller carrot walks along the path", "[nav]") {
   CHECK((LocalController::Carrot(path, {1.0, 0.9}, 0.5) - Eigen::Vector2d(1, 1)).norm() < 1e-9);
 }
 
+TEST_CASE("arc clearance stops early only below the caller's threshold") {
+  const LocalController controller{LocalControllerOptions()};
+  const std::vector<Eigen::Vector2d> wall = WallAhead(0.6);
+  const double full = controller.ArcClearance(0.5, 0.0, wall);
+  REQUIRE(full < 0.3);
+  // Above the true clearance the threshold changes nothing; below it, the answer is below.
+  CHECK(controller.ArcClearance(0.5, 0.0, wall, full * 0.5) == full);
+  CHECK(controller.ArcClearance(0.5, 0.0, wall, 0.4) < 0.4);
+  CHECK(controller.ArcClearance(0.5, 0.0, wall, 0.4) >= full);
+  CHECK(std::isinf(controller.ArcClearance(0.5, 0.0, {}, 0.4)));
+}
+
 }  // namespace
 }  // namespace mrslam::nav
