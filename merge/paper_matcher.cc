@@ -864,8 +864,72 @@ Pose ThetaSearch(const ClassifiedGrid& a, const SampledCells& samples, const Pos
   return best_pose;
 }
 
-// Stage 5: per hypothesis, best first: least squares on its inliers, theta search, optional
-// sub-cell refinement, then the decision. `so_far` carries the earlier stages' figures.
+// One hypothesis refined (least squares on its inliers, theta search, optional sub-cell
+// refinement) and judged; `so_far` carries the earlier stages' figures.
+MergeResult RefineAndJudge(const ClassifiedGrid& a, const PaperMatcherOptions& options,
+                           const PairJudge& judge, const SampledCells& coarse_samples,
+                           const Hypothesis& h, const MergeResult& so_far, InlierCounter* counter) {
+  std::vector<const Candidate*> inliers;
+  int n_inliers = 0;
+  Pose pose = RefitOnInliers(h.pose, counter, &inliers, &n_inliers);
+  pose = ThetaSearch(a, coarse_samples, pose, inliers, options);
+  if (options.subcell_refinement) pose = judge.Refine(pose);
+  MergeResult r = so_far;
+  r.inliers = n_inliers;
+  judge.Judge(pose, &r);
+  if (n_inliers < options.ransac.min_inliers) {
+    PairJudge::Reject(RejectReason::kTooFewInliers, Format("%g inliers after refitting", n_inliers),
+                      &r);
+  }
+  return r;
+}
+
+// Whether two transforms of B put its centre (cx, cy) within `cells` of each other and turn
+// it alike within `deg`.
+bool SameTransform(const Pose& x, const Pose& y, double cx, double cy, double cells, double deg) {
+  const double dx = x.X(cx, cy) - y.X(cx, cy), dy = x.Y(cx, cy) - y.Y(cx, cy);
+  return std::hypot(dx, dy) <= cells && std::abs(WrapAngle(x.theta - y.theta)) <= deg * kDeg;
+}
+
+// The uniqueness check's second half: the later hypotheses that RANSAC found elsewhere are
+// judged too, and when one of them passes as well the accepted result is rejected, since
+// two places of A fit B (repeated offices, a symmetric floor).
+void RejectIfAnotherPlaceFits(const ClassifiedGrid& a, const PaperMatcherOptions& options,
+                              const PairJudge& judge, const SampledCells& coarse_samples,
+                              const std::vector<Hypothesis>& later, InlierCounter* counter,
+                              MergeResult* accepted) {
+  double cx = 0, cy = 0;
+  for (size_t i = 0; i < coarse_samples.x.size(); ++i) {
+    cx += coarse_samples.x[i];
+    cy += coarse_samples.y[i];
+  }
+  cx /= std::max<size_t>(1, coarse_samples.x.size());
+  cy /= std::max<size_t>(1, coarse_samples.x.size());
+  const Rigid2& t = accepted->cells_b_to_a;
+  const Pose held = Pose::FromAngle(t.angle(), t.x(), t.y());
+  const UniquenessOptions& u = options.uniqueness;
+  for (const Hypothesis& h : later) {
+    if (SameTransform(h.pose, held, cx, cy, u.same_place_cells, u.same_place_deg)) continue;
+    const MergeResult other =
+        RefineAndJudge(a, options, judge, coarse_samples, h, *accepted, counter);
+    const Pose place =
+        Pose::FromAngle(other.cells_b_to_a.angle(), other.cells_b_to_a.x(), other.cells_b_to_a.y());
+    if (!other.accepted ||
+        SameTransform(place, held, cx, cy, u.same_place_cells, u.same_place_deg)) {
+      continue;
+    }
+    const double away =
+        std::hypot(held.X(cx, cy) - place.X(cx, cy), held.Y(cx, cy) - place.Y(cx, cy));
+    PairJudge::Reject(RejectReason::kAmbiguous,
+                      Format("another transform, %.0f cells and %.1f deg away, passes as well",
+                             away, std::abs(WrapAngle(place.theta - held.theta)) / kDeg),
+                      accepted);
+    return;
+  }
+}
+
+// Stage 5: per hypothesis, best first, RefineAndJudge; the first accepted one is then checked
+// against the others when the uniqueness check is on.
 MergeResult VerifyHypotheses(const ClassifiedGrid& a, const ClassifiedGrid& b,
                              const PaperMatcherOptions& options,
                              const std::vector<Hypothesis>& hypotheses, const MergeResult& so_far,
@@ -876,19 +940,9 @@ MergeResult VerifyHypotheses(const ClassifiedGrid& a, const ClassifiedGrid& b,
   bool have_best = false;
   MergeResult best_result = so_far;
   double best_score = -1.0;
-  std::vector<const Candidate*> inliers;
-  for (const Hypothesis& h : hypotheses) {
-    int n_inliers = 0;
-    Pose pose = RefitOnInliers(h.pose, counter, &inliers, &n_inliers);
-    pose = ThetaSearch(a, coarse_samples, pose, inliers, options);
-    if (options.subcell_refinement) pose = judge.Refine(pose);
-    MergeResult r = so_far;
-    r.inliers = n_inliers;
-    judge.Judge(pose, &r);
-    if (n_inliers < options.ransac.min_inliers) {
-      PairJudge::Reject(RejectReason::kTooFewInliers,
-                        Format("%g inliers after refitting", n_inliers), &r);
-    }
+  for (size_t k = 0; k < hypotheses.size(); ++k) {
+    MergeResult r =
+        RefineAndJudge(a, options, judge, coarse_samples, hypotheses[k], so_far, counter);
     // Accepted beats rejected; then the more similar.
     const double score = (r.accepted ? 10.0 : 0.0) + r.similarity + 0.5 * r.wall_agreement;
     if (!have_best || score > best_score) {
@@ -897,7 +951,14 @@ MergeResult VerifyHypotheses(const ClassifiedGrid& a, const ClassifiedGrid& b,
       best_result = r;
     }
     // Hypotheses come best first: the first one that passes every check is taken.
-    if (r.accepted && options.stop_at_first_accepted) break;
+    if (r.accepted && options.stop_at_first_accepted) {
+      if (options.uniqueness.enabled && options.uniqueness.judge_other_hypotheses) {
+        const std::vector<Hypothesis> later(hypotheses.begin() + static_cast<std::ptrdiff_t>(k) + 1,
+                                            hypotheses.end());
+        RejectIfAnotherPlaceFits(a, options, judge, coarse_samples, later, counter, &best_result);
+      }
+      break;
+    }
   }
   return best_result;
 }

@@ -56,6 +56,12 @@ struct UniquenessOptions {
   std::vector<int> shift_cells = {6, 12, 24, 48};
   int min_distinguishing_walls = 30;  // wall cells, at full resolution
   int max_walls = 8000;               // B's walls used, evenly subsampled
+  // Also judge RANSAC's other hypotheses once one is accepted: if one that puts B's centre
+  // more than same_place_cells away (or turns it by more than same_place_deg) passes as
+  // well, two places of A fit B and the pair waits.
+  bool judge_other_hypotheses = true;
+  double same_place_cells = 10.0;
+  double same_place_deg = 3.0;
 };
 
 struct PaperMatcherOptions {

@@ -260,6 +260,51 @@ TEST_CASE("a transform the overlap does not pin along a corridor is rejected as 
   CHECK(PaperMatcher(unchecked).Verify(a, b, Rigid2(130.0, 0.0, 0.0)).accepted);
 }
 
+// A thin-walled rectangle from (x0, y0) to (x1, y1).
+void DrawBox(int x0, int y0, int x1, int y1, OccupancyGrid* map) {
+  for (int x = x0; x <= x1; ++x) map->at(x, y0) = map->at(x, y1) = kCellOccupied;
+  for (int y = y0; y <= y1; ++y) map->at(x0, y) = map->at(x1, y) = kCellOccupied;
+}
+
+// One office at column x0 (free around it): walls with a door gap, a desk, a cupboard and
+// an L-shaped shelf.
+void DrawOffice(int x0, OccupancyGrid* map) {
+  DrawBox(x0, 10, x0 + 80, 70, map);
+  for (int x = x0 + 30; x < x0 + 48; ++x) map->at(x, 70) = kCellFree;       // the door
+  DrawBox(x0 + 12, 20, x0 + 36, 32, map);                                   // desk
+  DrawBox(x0 + 60, 44, x0 + 70, 62, map);                                   // cupboard
+  for (int x = x0 + 50; x <= x0 + 66; ++x) map->at(x, 24) = kCellOccupied;  // shelf
+  for (int y = 24; y <= 34; ++y) map->at(x0 + 50, y) = kCellOccupied;
+}
+
+OccupancyGrid Offices(const std::vector<int>& columns) {
+  GridGeometry g;
+  g.width = 230;
+  g.height = 90;
+  OccupancyGrid map(g, kCellFree);
+  for (const int x0 : columns) DrawOffice(x0, &map);
+  return map;
+}
+
+TEST_CASE("a room that fits two identical offices of the other map is rejected as ambiguous") {
+  const OccupancyGrid a = Offices({10, 120});
+  const OccupancyGrid b = Columns(a, 0, 100);  // the first office and the space around it
+  const PaperMatcher matcher;
+  const MergeResult r = matcher.Match(a, b);
+  INFO(RejectReasonName(r.reason) << " " << r.detail);
+  CHECK_FALSE(r.accepted);
+  CHECK(r.reason == RejectReason::kAmbiguous);
+  CHECK(r.detail.find("another transform") != std::string::npos);
+  // Without the second half of the check, one of the two offices is taken.
+  PaperMatcherOptions first_place;
+  first_place.uniqueness.judge_other_hypotheses = false;
+  CHECK(PaperMatcher(first_place).Match(a, b).accepted);
+  // With one office in A, the same room merges.
+  const MergeResult one = matcher.Match(Offices({10}), b);
+  INFO(RejectReasonName(one.reason) << " " << one.detail);
+  CHECK(one.accepted);
+}
+
 }  // namespace
 }  // namespace merge
 }  // namespace mrslam
