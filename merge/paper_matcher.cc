@@ -473,17 +473,23 @@ class PairJudge {
   DistanceField dist_a_, dist_b_;
 };
 
+// The mean of the samples' cells (0, 0 when there are none).
+void SampleCentroid(const SampledCells& samples, double* cx, double* cy) {
+  double x = 0, y = 0;
+  for (size_t i = 0; i < samples.x.size(); ++i) {
+    x += samples.x[i];
+    y += samples.y[i];
+  }
+  *cx = x / std::max<size_t>(1, samples.x.size());
+  *cy = y / std::max<size_t>(1, samples.x.size());
+}
+
 // The most similar pose (Eq. 2 on `samples`) within +-cells and +-deg of `guess`, rotating
 // about B's sample centroid.
 Pose LocalSearch(const ClassifiedGrid& a, const SampledCells& samples, const Pose& guess, int cells,
                  double deg, double deg_step) {
   double bx = 0, by = 0;
-  for (size_t i = 0; i < samples.x.size(); ++i) {
-    bx += samples.x[i];
-    by += samples.y[i];
-  }
-  bx /= std::max<size_t>(1, samples.x.size());
-  by /= std::max<size_t>(1, samples.x.size());
+  SampleCentroid(samples, &bx, &by);
   const double ax = guess.X(bx, by), ay = guess.Y(bx, by);
   const int angle_steps = RoundToInt(deg / std::max(1e-3, deg_step));
   Pose best = guess;
@@ -899,12 +905,7 @@ void RejectIfAnotherPlaceFits(const ClassifiedGrid& a, const PaperMatcherOptions
                               const std::vector<Hypothesis>& later, InlierCounter* counter,
                               MergeResult* accepted) {
   double cx = 0, cy = 0;
-  for (size_t i = 0; i < coarse_samples.x.size(); ++i) {
-    cx += coarse_samples.x[i];
-    cy += coarse_samples.y[i];
-  }
-  cx /= std::max<size_t>(1, coarse_samples.x.size());
-  cy /= std::max<size_t>(1, coarse_samples.x.size());
+  SampleCentroid(coarse_samples, &cx, &cy);
   const Rigid2& t = accepted->cells_b_to_a;
   const Pose held = Pose::FromAngle(t.angle(), t.x(), t.y());
   const UniquenessOptions& u = options.uniqueness;
