@@ -199,9 +199,9 @@ struct WallCheck {
 // wall of `to` (agreeing), in free space of `to` far from any wall (conflicting), or unknown.
 WallCheck CheckWalls(const std::vector<float>& wx, const std::vector<float>& wy,
                      const ClassifiedGrid& to, const DistanceField& to_distance, const Pose& pose,
-                     double tolerance) {
+                     double tolerance, size_t step = 1) {
   WallCheck check;
-  for (size_t i = 0; i < wx.size(); ++i) {
+  for (size_t i = 0; i < wx.size(); i += step) {
     const int x = RoundToInt(pose.X(wx[i], wy[i]));
     const int y = RoundToInt(pose.Y(wx[i], wy[i]));
     const uint8_t c = to.AtOr(x, y);
@@ -215,21 +215,6 @@ WallCheck CheckWalls(const std::vector<float>& wx, const std::vector<float>& wy,
   return check;
 }
 
-// The net wall support of `from` under the transform: walls on walls of `to` minus walls in
-// its free space (every `step`-th wall).
-int NetWallSupport(const std::vector<float>& wx, const std::vector<float>& wy, size_t step,
-                   const ClassifiedGrid& to, const DistanceField& to_distance, const Pose& pose,
-                   double tolerance) {
-  int support = 0;
-  for (size_t i = 0; i < wx.size(); i += step) {
-    const int x = RoundToInt(pose.X(wx[i], wy[i]));
-    const int y = RoundToInt(pose.Y(wx[i], wy[i]));
-    if (to.AtOr(x, y) == kClassUnknown) continue;
-    support += to_distance.At(x, y) <= tolerance ? 1 : -1;
-  }
-  return support;
-}
-
 // The least loss of net support when the transform is shifted (in A's frame) by each of the
 // options' distances along 8 directions, scaled back to every wall.
 int DistinguishingWalls(const std::vector<float>& wx, const std::vector<float>& wy,
@@ -237,7 +222,12 @@ int DistinguishingWalls(const std::vector<float>& wx, const std::vector<float>& 
                         const Pose& pose, double tolerance, const UniquenessOptions& options) {
   const size_t step =
       std::max<size_t>(1, wx.size() / static_cast<size_t>(std::max(1, options.max_walls)));
-  const int at_pose = NetWallSupport(wx, wy, step, to, to_distance, pose, tolerance);
+  // Net support: walls on walls minus walls in free space.
+  const auto net_support = [&](const Pose& p) {
+    const WallCheck check = CheckWalls(wx, wy, to, to_distance, p, tolerance, step);
+    return check.agreeing - check.conflicting;
+  };
+  const int at_pose = net_support(pose);
   int least = std::numeric_limits<int>::max();
   for (const int cells : options.shift_cells) {
     for (int k = 0; k < 8; ++k) {
@@ -245,8 +235,7 @@ int DistinguishingWalls(const std::vector<float>& wx, const std::vector<float>& 
       Pose shifted = pose;
       shifted.tx += cells * std::cos(angle);
       shifted.ty += cells * std::sin(angle);
-      least = std::min(least,
-                       at_pose - NetWallSupport(wx, wy, step, to, to_distance, shifted, tolerance));
+      least = std::min(least, at_pose - net_support(shifted));
     }
   }
   return least == std::numeric_limits<int>::max() ? 0 : least * static_cast<int>(step);
@@ -897,19 +886,20 @@ bool SameTransform(const Pose& x, const Pose& y, double cx, double cy, double ce
   return std::hypot(dx, dy) <= cells && std::abs(WrapAngle(x.theta - y.theta)) <= deg * kDeg;
 }
 
-// The uniqueness check's second half: the later hypotheses that RANSAC found elsewhere are
+// The uniqueness check's second half: the hypotheses from `first` on that put B elsewhere are
 // judged too, and when one of them passes as well the accepted result is rejected, since
 // two places of A fit B (repeated offices, a symmetric floor).
 void RejectIfAnotherPlaceFits(const ClassifiedGrid& a, const PaperMatcherOptions& options,
                               const PairJudge& judge, const SampledCells& coarse_samples,
-                              const std::vector<Hypothesis>& later, InlierCounter* counter,
-                              MergeResult* accepted) {
+                              const std::vector<Hypothesis>& hypotheses, size_t first,
+                              InlierCounter* counter, MergeResult* accepted) {
   double cx = 0, cy = 0;
   SampleCentroid(coarse_samples, &cx, &cy);
   const Rigid2& t = accepted->cells_b_to_a;
   const Pose held = Pose::FromAngle(t.angle(), t.x(), t.y());
   const UniquenessOptions& u = options.uniqueness;
-  for (const Hypothesis& h : later) {
+  for (size_t k = first; k < hypotheses.size(); ++k) {
+    const Hypothesis& h = hypotheses[k];
     if (SameTransform(h.pose, held, cx, cy, u.same_place_cells, u.same_place_deg)) continue;
     const MergeResult other =
         RefineAndJudge(a, options, judge, coarse_samples, h, *accepted, counter);
@@ -954,9 +944,8 @@ MergeResult VerifyHypotheses(const ClassifiedGrid& a, const ClassifiedGrid& b,
     // Hypotheses come best first: the first one that passes every check is taken.
     if (r.accepted && options.stop_at_first_accepted) {
       if (options.uniqueness.enabled && options.uniqueness.judge_other_hypotheses) {
-        const std::vector<Hypothesis> later(hypotheses.begin() + static_cast<std::ptrdiff_t>(k) + 1,
-                                            hypotheses.end());
-        RejectIfAnotherPlaceFits(a, options, judge, coarse_samples, later, counter, &best_result);
+        RejectIfAnotherPlaceFits(a, options, judge, coarse_samples, hypotheses, k + 1, counter,
+                                 &best_result);
       }
       break;
     }

@@ -24,7 +24,6 @@ void LockstepTiming::Open(int64_t tick, double wall_s) {
   open_tick_ = tick;
   open_wall_s_ = wall_s;
   last_acker_.clear();
-  last_ack_wall_s_ = wall_s;
 }
 
 void LockstepTiming::Ack(const std::string& name, int64_t tick, double wall_s) {
@@ -33,10 +32,7 @@ void LockstepTiming::Ack(const std::string& name, int64_t tick, double wall_s) {
   if (s.timed_tick == tick) return;
   s.timed_tick = tick;
   s.latency_ms.push_back(static_cast<float>(std::max(0.0, wall_s - open_wall_s_) * 1e3));
-  if (last_acker_.empty() || wall_s >= last_ack_wall_s_) {
-    last_acker_ = name;
-    last_ack_wall_s_ = wall_s;
-  }
+  last_acker_ = name;  // acks are handled in the order they arrive
 }
 
 void LockstepTiming::Close(double wall_s) {

@@ -47,8 +47,7 @@ class LockstepTiming {
   int64_t open_tick_ = -1;
   double open_wall_s_ = 0.0;
   double closed_wall_s_ = -1.0;
-  std::string last_acker_;
-  double last_ack_wall_s_ = 0.0;
+  std::string last_acker_;  // of the open tick's timed acks, the latest
   int64_t ticks_ = 0;
   double wait_s_ = 0.0;
   double owner_s_ = 0.0;
