@@ -42,6 +42,8 @@ struct MergeResult {
   double wall_agreement = 0.0;  // fraction of walls landing on walls (consistency check)
   // The uniqueness check's least loss of net wall support over its shifts (-1: not run).
   int distinguishing_walls = -1;
+  // Walls of B that land in A's free space, away from A's walls (-1: not checked).
+  int conflicting_walls = -1;
   // The stage whose estimate this is: "paper" (or the matcher's name), "fallback" or "dense".
   std::string stage;
   double confidence = 0.0;  // feature baseline only

@@ -76,6 +76,7 @@ void PrintJson(const merge::MergeResult& r, const Report& report) {
   j["inliers"] = r.inliers;
   // The uniqueness check's least loss of wall support over its shifts; absent when not run.
   if (r.distinguishing_walls >= 0) j["distinguishing_walls"] = r.distinguishing_walls;
+  if (r.conflicting_walls >= 0) j["conflicting_walls"] = r.conflicting_walls;
   j["time_ms"] = r.time_ms;
   // Which stage decided, and each stage's CPU ms (the fallback's is 0 when it did not run).
   if (!r.stage.empty()) j["stage"] = r.stage;

@@ -412,6 +412,7 @@ class PairJudge {
     const WallCheck ab = CheckWalls(check_bx_, check_by_, a_, dist_a_, pose, co.wall_tolerance);
     WallCheck check = ab;
     r->wall_agreement = ab.Agreement();
+    r->conflicting_walls = ab.conflicting;
     if (co.symmetric) {
       const Pose inv = Pose::FromAngle(-pose.theta, 0, 0);
       const Pose inverse =
@@ -442,6 +443,13 @@ class PairJudge {
              Format("a shifted transform loses only %g wall cells (need %g): the overlap does "
                     "not pin it",
                     r->distinguishing_walls, options_.uniqueness.min_distinguishing_walls),
+             r);
+    } else if (r->distinguishing_walls <
+               options_.uniqueness.min_support_per_conflict * r->conflicting_walls) {
+      Reject(RejectReason::kAmbiguous,
+             Format("a shifted transform loses only %g wall cells, fewer than the %g that land "
+                    "in free space",
+                    r->distinguishing_walls, r->conflicting_walls),
              r);
     }
   }

@@ -55,7 +55,12 @@ struct UniquenessOptions {
   bool enabled = true;
   std::vector<int> shift_cells = {6, 12, 24, 48};
   int min_distinguishing_walls = 30;  // wall cells, at full resolution
-  int max_walls = 8000;               // B's walls used, evenly subsampled
+  // And at least this many times the walls of B that land in A's free space: the evidence
+  // for this transform over its nearest rival must outweigh the evidence against it. Two
+  // stretches of one long corridor fit in every direction but along it, where the only
+  // distinguishing walls are doors and corridor ends, and those land in free space.
+  double min_support_per_conflict = 1.0;
+  int max_walls = 8000;  // B's walls used, evenly subsampled
   // Also judge RANSAC's other hypotheses once one is accepted: if one that puts B's centre
   // more than same_place_cells away (or turns it by more than same_place_deg) passes as
   // well, two places of A fit B and the pair waits.

@@ -260,6 +260,49 @@ TEST_CASE("a transform the overlap does not pin along a corridor is rejected as 
   CHECK(PaperMatcher(unchecked).Verify(a, b, Rigid2(130.0, 0.0, 0.0)).accepted);
 }
 
+// A corridor like CorridorMap's, open at both ends, with a door in its top wall every 60
+// cells: any two of its stretches look alike.
+OccupancyGrid DoorRowCorridor() {
+  OccupancyGrid map = CorridorMap(false);
+  for (int door = 60; door < 380; door += 60) {
+    for (int x = door - 9; x <= door + 9; ++x) map.at(x, 20) = kCellFree;
+  }
+  return map;
+}
+
+TEST_CASE("a stretch of corridor whose end lands in the other map's free corridor is rejected") {
+  const OccupancyGrid a = DoorRowCorridor();
+  const OccupancyGrid stretch = Columns(a, 100, 200);
+  // B's own stretch of the same kind of corridor, which ends in a wall three cells thick at
+  // its column 150; in A, 100 cells along, the corridor goes on there.
+  OccupancyGrid b = stretch;
+  for (int y = 21; y < 40; ++y) {
+    for (int x = 150; x < 153; ++x) b.at(x, y) = kCellOccupied;
+    for (int x = 153; x < 200; ++x) b.at(x, y) = kCellUnknown;
+  }
+  const Rigid2 doors_aligned(100.0, 0.0, 0.0);
+  const PaperMatcher matcher;
+  const MergeResult r = matcher.Verify(a, b, doors_aligned);
+  INFO(RejectReasonName(r.reason) << " " << r.detail << "; distinguishing "
+                                  << r.distinguishing_walls << ", conflicting "
+                                  << r.conflicting_walls << ", agreement " << r.wall_agreement);
+  // The end wall is a small part of B's walls and the doors pin the transform locally...
+  CHECK(r.wall_agreement > 0.85);
+  CHECK(r.distinguishing_walls >= matcher.options().uniqueness.min_distinguishing_walls);
+  // ...but the walls that land in A's free space outweigh what pins it.
+  CHECK_FALSE(r.accepted);
+  CHECK(r.reason == RejectReason::kAmbiguous);
+  CHECK(r.distinguishing_walls < r.conflicting_walls);
+  PaperMatcherOptions unweighed;
+  unweighed.uniqueness.min_support_per_conflict = 0.0;
+  CHECK(PaperMatcher(unweighed).Verify(a, b, doors_aligned).accepted);
+  // The stretch that is really there, with no end wall, is accepted.
+  const MergeResult truth = matcher.Verify(a, stretch, doors_aligned);
+  INFO(RejectReasonName(truth.reason) << " " << truth.detail);
+  CHECK(truth.accepted);
+  CHECK(truth.conflicting_walls == 0);
+}
+
 // A thin-walled rectangle from (x0, y0) to (x1, y1).
 void DrawBox(int x0, int y0, int x1, int y1, OccupancyGrid* map) {
   for (int x = x0; x <= x1; ++x) map->at(x, y0) = map->at(x, y1) = kCellOccupied;
