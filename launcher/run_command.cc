@@ -685,6 +685,7 @@ nlohmann::json RobotReports(const RunPlan& plan, const nlohmann::json& sim_summa
     r["map_kbps"] = h["map_kbps"];
     r["state"] = h["state"];
     r["coverage"] = h.value("coverage", nlohmann::json(nullptr));
+    r["overlap_with_team_m2"] = h.value("overlap_with_team_m2", nlohmann::json(nullptr));
     r["merged"] = h.value("merged", false);
     for (const char* key : {"placement_error_m", "placement_error_deg", "placement_error_max_m",
                             "placement_error_max_deg", "wrong_merge_time_s"}) {

@@ -1,5 +1,6 @@
 #include "launcher/run_evaluator.h"
 
+#include <cstdint>
 #include <deque>
 #include <opencv2/imgproc.hpp>
 
@@ -100,30 +101,61 @@ double RunEvaluator::ConnectedFreeCoverage(const std::vector<PlacedGrid>& maps) 
   return KnownShare(connected_free_, maps);
 }
 
+namespace {
+
+// Looks up the placed maps at world points. Each map's rotation is a matrix once: Rigid2's
+// operator* takes a sine and a cosine per point, which was most of the launcher's CPU. The
+// same products, so the same cells.
+class PlacedMapLookup {
+ public:
+  explicit PlacedMapLookup(const std::vector<PlacedGrid>& maps) : maps_(maps) {
+    for (const auto& m : maps) {
+      const Rigid2 world_to_grid = m.grid_to_world.inverse();
+      rotation_.push_back(world_to_grid.rotation().toRotationMatrix());
+      translation_.push_back(world_to_grid.translation());
+    }
+  }
+  bool Known(size_t map, const Eigen::Vector2d& world) const {
+    const OccupancyGrid& grid = *maps_[map].grid;
+    const Eigen::Vector2i c = grid.geometry.CellOf(rotation_[map] * world + translation_[map]);
+    return grid.ValueOr(c.x(), c.y()) >= 0;
+  }
+  bool KnownByAny(const Eigen::Vector2d& world, size_t except = SIZE_MAX) const {
+    for (size_t i = 0; i < maps_.size(); ++i) {
+      if (i != except && Known(i, world)) return true;
+    }
+    return false;
+  }
+
+ private:
+  const std::vector<PlacedGrid>& maps_;
+  std::vector<Eigen::Matrix2d> rotation_;
+  std::vector<Eigen::Vector2d> translation_;
+};
+
+}  // namespace
+
 double RunEvaluator::KnownShare(const std::vector<Eigen::Vector2d>& points,
                                 const std::vector<PlacedGrid>& maps) {
   if (points.empty()) return 0.0;
-  // Each map's rotation as a matrix once: Rigid2's operator* takes a sine and a cosine per
-  // point, which was most of the launcher's CPU. The same products, so the same cells.
-  std::vector<Eigen::Matrix2d> rotation;
-  std::vector<Eigen::Vector2d> translation;
-  for (const auto& m : maps) {
-    const Rigid2 world_to_grid = m.grid_to_world.inverse();
-    rotation.push_back(world_to_grid.rotation().toRotationMatrix());
-    translation.push_back(world_to_grid.translation());
-  }
+  const PlacedMapLookup lookup(maps);
   size_t known = 0;
-  for (const Eigen::Vector2d& point : points) {
+  for (const Eigen::Vector2d& point : points) known += lookup.KnownByAny(point) ? 1 : 0;
+  return static_cast<double>(known) / points.size();
+}
+
+std::vector<double> RunEvaluator::OverlapWithOthers(const std::vector<PlacedGrid>& maps) const {
+  const PlacedMapLookup lookup(maps);
+  std::vector<size_t> shared(maps.size(), 0);
+  for (const Eigen::Vector2d& point : reachable_) {
     for (size_t i = 0; i < maps.size(); ++i) {
-      const OccupancyGrid& grid = *maps[i].grid;
-      const Eigen::Vector2i c = grid.geometry.CellOf(rotation[i] * point + translation[i]);
-      if (grid.ValueOr(c.x(), c.y()) >= 0) {
-        ++known;
-        break;
-      }
+      if (lookup.Known(i, point) && lookup.KnownByAny(point, i)) ++shared[i];
     }
   }
-  return static_cast<double>(known) / points.size();
+  std::vector<double> area_m2;
+  const double cell_m2 = geometry_.resolution * geometry_.resolution;
+  for (const size_t cells : shared) area_m2.push_back(static_cast<double>(cells) * cell_m2);
+  return area_m2;
 }
 
 double RunEvaluator::WallDistance(const Eigen::Vector2d& world) const {

@@ -39,6 +39,9 @@ class RunEvaluator {
   double Coverage(const std::vector<PlacedGrid>& maps) const;
   // The known share of the free cells connected to a start (the figure before the disc).
   double ConnectedFreeCoverage(const std::vector<PlacedGrid>& maps) const;
+  // For each map, the reachable area (m^2) it knows that some other map knows too: how much
+  // a robot's map could be merged on, judged with the true placements.
+  std::vector<double> OverlapWithOthers(const std::vector<PlacedGrid>& maps) const;
   // Mean distance (m) of occupied map cells to the nearest true wall; -1 without any.
   double ReconstructionError(const std::vector<PlacedGrid>& maps) const;
 

@@ -573,9 +573,24 @@ void RunMonitor::AddCoverage(nlohmann::json* json) const {
                       {"robots", sample.per_robot}});
   }
   (*json)["coverage_series"] = series;
+  // Own maps at their true placements: what each robot's map shares with its teammates'.
+  std::vector<PlacedGrid> own_maps;
+  std::vector<size_t> owner;
   for (size_t i = 0; i < robots_.size(); ++i) {
-    (*json)["robots"][robots_[i]]["coverage"] = coverage_.back().per_robot[i];
-    (*json)["robots"][robots_[i]]["merged"] = tracks_.at(robots_[i]).merged;
+    const RobotTrack& t = tracks_.at(robots_[i]);
+    if (!t.has_map) continue;
+    own_maps.push_back({&t.map, config_.starts[i]});
+    owner.push_back(i);
+  }
+  const std::vector<double> overlap_m2 = evaluator_->OverlapWithOthers(own_maps);
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    nlohmann::json& r = (*json)["robots"][robots_[i]];
+    r["coverage"] = coverage_.back().per_robot[i];
+    r["merged"] = tracks_.at(robots_[i]).merged;
+    r["overlap_with_team_m2"] = 0.0;
+  }
+  for (size_t k = 0; k < owner.size(); ++k) {
+    (*json)["robots"][robots_[owner[k]]]["overlap_with_team_m2"] = overlap_m2[k];
   }
 }
 

@@ -56,6 +56,32 @@ TEST_CASE(
   CHECK(evaluator.ConnectedFreeCoverage({{&plan, Rigid2()}}) == Approx(1.0));
 }
 
+TEST_CASE("evaluator: a map's overlap with the others is the reachable area both know") {
+  const OccupancyGrid room = Room();
+  RunEvaluator evaluator(room, {Eigen::Vector2d(1.0, 1.0)});
+  // Columns [0, 40) and [20, 80) of the room: they share the reachable cells of columns
+  // 20-39, 20 x 58 cells of 0.0025 m^2.
+  OccupancyGrid left = room, right = room, far = room;
+  for (int y = 0; y < 60; ++y) {
+    for (int x = 0; x < 80; ++x) {
+      if (x >= 40) left.at(x, y) = kCellUnknown;
+      if (x < 20) right.at(x, y) = kCellUnknown;
+      far.at(x, y) = kCellUnknown;
+    }
+  }
+  far.at(70, 30) = kCellFree;  // in the sealed closet: known, but not reachable
+  const std::vector<double> overlap =
+      evaluator.OverlapWithOthers({{&left, Rigid2()}, {&right, Rigid2()}, {&far, Rigid2()}});
+  REQUIRE(overlap.size() == 3);
+  CHECK(overlap[0] == Approx(20 * 58 * 0.0025));
+  CHECK(overlap[1] == Approx(20 * 58 * 0.0025));
+  CHECK(overlap[2] == 0.0);
+  // Placed elsewhere in the world, the same left map shares nothing with the right one.
+  CHECK(evaluator.OverlapWithOthers({{&left, Rigid2(10.0, 0.0, 0.0)}, {&right, Rigid2()}})[1] ==
+        0.0);
+  CHECK(evaluator.OverlapWithOthers({{&left, Rigid2()}})[0] == 0.0);
+}
+
 TEST_CASE("evaluator: maps are placed through their transform into the world") {
   const OccupancyGrid room = Room();
   RunEvaluator evaluator(room, {Eigen::Vector2d(1.0, 1.0)});
