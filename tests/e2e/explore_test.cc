@@ -128,6 +128,60 @@ TEST_CASE("a robot that starts boxed in at a desk crawls out and explores") {
   CHECK(jade["merged"] == true);
 }
 
+// Two robots started far apart on a floor plan made from a real map (as
+// scenarios/real_plans/ makes them), run for `seconds` of simulated time.
+nlohmann::json TwoRobotsFarApart(const std::string& name, const std::string& map, double seconds) {
+  const fs::path scenario =
+      fs::temp_directory_path() / (name + "_" + std::to_string(getpid()) + ".yaml");
+  std::ofstream(scenario) << "name: " << name << "\n"
+                          << "floor_plan: {image: data:" << map
+                          << ", unknown_as_wall: true, despeckle_cells: 40}\n"
+                          << "robots:\n"
+                          << "  - {name: Jade, pose: far_apart}\n"
+                          << "  - {name: Luna, pose: far_apart}\n"
+                          << "time_limit: " << seconds << "\n"
+                          << "seed: 1\n";
+  setenv("MRSLAM_DATA_DIR", mrslam::testing::DataDir().c_str(), 1);
+  const mrslam::e2e::ScenarioRun run =
+      mrslam::e2e::RunMrslam(scenario.string() + " --without render", "mrslam_far_" + name);
+  fs::remove(scenario);
+  INFO("log: " << run.log_path);
+  CHECK(run.exit_code == 1);  // 1: ended by the time limit
+  REQUIRE(run.report.is_object());
+  CHECK(run.report["end_reason"] == "time_limit");
+  return run.report;
+}
+
+// Every robot whose own map shares at least 10 m^2 with a teammate's (at the true
+// placements) is in the global map, near where it truly is, and no merge was ever wrong.
+void CheckOverlappingMapsMerged(const nlohmann::json& report) {
+  CHECK(report["merge"]["wrong_merges"] == 0);
+  int overlapping = 0;
+  for (const auto& robot : report["robots"]) {
+    INFO(robot.dump());
+    REQUIRE(robot["overlap_with_team_m2"].is_number());
+    if (robot["overlap_with_team_m2"].get<double>() < 10.0) continue;
+    ++overlapping;
+    CHECK(robot["merged"] == true);
+    REQUIRE(robot["placement_error_m"].is_number());
+    CHECK(robot["placement_error_m"].get<double>() < 0.5);
+  }
+  // Else the run proves nothing: the two maps must have met.
+  CHECK(overlapping == 2);
+}
+
+TEST_CASE("two robots started far apart on a real floor plan of corridors merge their maps") {
+  const std::string map = "maps/mit_building31/building_31.yaml";
+  if (mrslam::testing::SkipWithoutData(map)) return;
+  CheckOverlappingMapsMerged(TwoRobotsFarApart("mit_building31_two", map, 200.0));
+}
+
+TEST_CASE("two robots started far apart on a real floor plan of a lab merge their maps") {
+  const std::string map = "maps/intel_lab/intel.yaml";
+  if (mrslam::testing::SkipWithoutData(map)) return;
+  CheckOverlappingMapsMerged(TwoRobotsFarApart("intel_lab_two", map, 480.0));
+}
+
 // Opt-in (ctest -L large): about ten minutes of wall time on two cores.
 TEST_CASE("six robots explore a 400 square metre real floor plan", "[.][large]") {
   if (mrslam::testing::SkipWithoutData("maps/ut_gdc3/3.yaml")) return;
