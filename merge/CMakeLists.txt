@@ -38,8 +38,8 @@ add_library(mrslam::merge_cli ALIAS mrslam_merge_cli)
 add_executable(mrslam-merge-tool merge_tool_main.cc)
 target_link_libraries(mrslam-merge-tool PRIVATE mrslam_merge_cli)
 
-add_executable(mrslam-bench-merge bench/bench_merge.cc)
-target_link_libraries(mrslam-bench-merge PRIVATE mrslam::merge mrslam::common CLI11::CLI11
+add_executable(mrslam-bench-merge bench/bench_merge.cc bench/log_map_pairs.cc)
+target_link_libraries(mrslam-bench-merge PRIVATE mrslam::merge mrslam::common mrslam::datasets CLI11::CLI11
   nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_compile_definitions(mrslam-bench-merge PRIVATE MRSLAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -20,6 +20,7 @@
 #include "common/data_directory.h"
 #include "common/errors.h"
 #include "common/map_image.h"
+#include "merge/bench/log_map_pairs.h"
 #include "merge/classified_grid.h"
 #include "merge/corner_detector.h"
 #include "merge/cylindrical_descriptor.h"
@@ -70,6 +71,16 @@ Half HalfOf(const std::string& folder) {
   return Half::kValidation;
 }
 
+// The logs of the tuning half (docs/data_split.md); every other log is validation.
+const char* const kTuningLogs[] = {"intel", "aces"};
+
+Half HalfOfLog(const std::string& log) {
+  for (const char* t : kTuningLogs) {
+    if (log == t) return Half::kTuning;
+  }
+  return Half::kValidation;
+}
+
 // Real re-mapped pairs of one floor (each folder's PROVENANCE.md): B's image pixel (c, r) is
 // A's (c + dc, r + dr).
 struct RealPairSpec {
@@ -93,7 +104,14 @@ struct BenchPair {
   Rigid2 truth;  // B cells -> A cells
   double overlap = 0.0;
   Half half = Half::kTuning;
-  bool real = false;  // a window pair of a real re-mapped pair
+  // "" synthetic, "real" a window pair of a real re-mapped floor, "log" two maps the SLAM
+  // made from stretches of a real log.
+  std::string source;
+  // Correct within these of the truth: 3 cells and 2 degrees; for log pairs the live runs'
+  // wrong-merge bound (0.5 m plus the SLAM maps' residual drift, and 5 degrees), since two
+  // maps that each drifted have no exact truth.
+  double tolerance_cells = 3.0;
+  double tolerance_deg = 2.0;
 };
 
 // The map file of a folder: the one kPrimaryMaps names, else its only yaml, else its only
@@ -331,7 +349,7 @@ bool MakeRealPositive(const SourceMap& map_a, const SourceMap& map_b, int b_to_a
     pair->b = Rotate(b_window, theta, cw, cw, 0.0, 0.0, &canvas_to_window);
     pair->truth = Rigid2(bx - ax, by - ay, 0.0) * canvas_to_window;
     pair->positive = true;
-    pair->real = true;
+    pair->source = "real";
     pair->overlap = overlap;
     char label[128];
     std::snprintf(label, sizeof(label), "real %s ov%.0f%% th%.1f", map_a.name.c_str(),
@@ -365,6 +383,38 @@ std::vector<BenchPair> MakeRealPairs(const std::string& maps_dir, int size, std:
         p.half = HalfOf(spec.folder);
         pairs.push_back(std::move(p));
       }
+    }
+  }
+  return pairs;
+}
+
+// Each pair of log maps at the real pairs' five rotations (B turned on a canvas of its own).
+std::vector<BenchPair> MakeLogPairs(const std::string& logs_dir) {
+  std::vector<BenchPair> pairs;
+  const double thetas_deg[] = {0.0, 72.0, 144.0, 216.0, 288.0};
+  for (mrslam::merge::LogMapPair& log_pair :
+       mrslam::merge::MakeLogMapPairs(logs_dir, mrslam::merge::LogMapPairOptions())) {
+    const OccupancyGrid& b = log_pair.b;
+    for (const double theta_deg : thetas_deg) {
+      const double theta = NormalizeAngle((theta_deg + 13.0) * M_PI / 180.0);
+      const double ext = std::max(b.width(), b.height()) *
+                         (std::fabs(std::cos(theta)) + std::fabs(std::sin(theta)));
+      const int canvas = static_cast<int>(std::ceil(ext)) + 20;
+      BenchPair p;
+      Rigid2 canvas_to_b;
+      p.a = log_pair.a;
+      p.b = Rotate(b, theta, canvas, canvas, 0.0, 0.0, &canvas_to_b);
+      p.truth = log_pair.truth * canvas_to_b;
+      p.source = "log";
+      p.half = HalfOfLog(log_pair.log);
+      p.tolerance_cells = (0.5 + log_pair.truth_uncertainty_m) / b.resolution();
+      p.tolerance_deg = 5.0;
+      char label[128];
+      std::snprintf(label, sizeof(label), "%s (%.0f m2, drift %.2f m) th%.1f",
+                    log_pair.label.c_str(), log_pair.shared_m2, log_pair.truth_uncertainty_m,
+                    theta * 180 / M_PI);
+      p.label = label;
+      pairs.push_back(std::move(p));
     }
   }
   return pairs;
@@ -409,7 +459,7 @@ struct MethodStats {
 };
 
 std::string GroupOf(const BenchPair& pair) {
-  return pair.real ? std::string("real ") + HalfName(pair.half) : HalfName(pair.half);
+  return pair.source.empty() ? HalfName(pair.half) : pair.source + " " + HalfName(pair.half);
 }
 
 void Record(const BenchPair& pair, const mrslam::merge::MergeResult& r, bool correct, double err,
@@ -449,7 +499,7 @@ void Evaluate(const mrslam::merge::MapMatcher& matcher, const BenchPair& pair, b
   if (pair.positive) {
     err = MeanPointError(pair.b, r.cells_b_to_a, pair.truth);
     err_deg = std::fabs(NormalizeAngle(r.cells_b_to_a.angle() - pair.truth.angle())) * 180 / M_PI;
-    correct = r.accepted && err <= 3.0 && err_deg <= 2.0;
+    correct = r.accepted && err <= pair.tolerance_cells && err_deg <= pair.tolerance_deg;
   }
   if (big) {
     ++stats->positives_1024;
@@ -473,7 +523,7 @@ void Evaluate(const mrslam::merge::MapMatcher& matcher, const BenchPair& pair, b
 GroupStats AllSynthetic(const MethodStats& s) {
   GroupStats all;
   for (const auto& [name, g] : s.groups) {
-    if (name.rfind("real", 0) == 0) continue;
+    if (name.rfind("real", 0) == 0 || name.rfind("log", 0) == 0) continue;
     all.positives += g.positives;
     all.correct += g.correct;
     all.wrong_accepts += g.wrong_accepts;
@@ -599,6 +649,9 @@ struct BenchConfig {
   uint64_t seed = 7;
   std::string split = "all";
   int real_window = 512;
+  std::string logs_dir =
+      mrslam::DataDirectory(std::string(MRSLAM_SOURCE_DIR) + "/../shared") + "/logs";
+  bool no_logs = false;
   // Tuning knobs of the paper matcher (defaults: PaperMatcherOptions' own).
   mrslam::merge::PaperMatcherOptions tuned;
 };
@@ -620,6 +673,10 @@ void AddOptions(CLI::App* app, BenchConfig* c) {
                   "tuning | validation | all: the halves of docs/data_split.md to run on")
       ->check(CLI::IsMember({"tuning", "validation", "all"}));
   app->add_option("--real-window", c->real_window, "window size of the real re-mapped pairs");
+  app->add_option("--logs-dir", c->logs_dir,
+                  "CARMEN logs whose stretches the SLAM maps into log pairs (default "
+                  "$MRSLAM_DATA_DIR/logs, else ../shared/logs)");
+  app->add_flag("--no-logs", c->no_logs, "skip the log pairs (and their SLAM runs)");
   app->add_flag("--json", c->json, "print one JSON object");
   app->add_flag("--quick", c->quick, "fewer pairs, no tables");
   app->add_flag("--verbose", c->verbose, "print every pair");
@@ -737,7 +794,8 @@ void KeepSplit(const std::string& split, std::vector<BenchPair>* pairs) {
 // The groups that some method has pairs of, in report order.
 std::vector<std::string> GroupNames(const std::vector<MethodStats>& stats) {
   std::vector<std::string> group_names;
-  for (const char* g : {"tuning", "validation", "mixed", "real tuning", "real validation"}) {
+  for (const char* g : {"tuning", "validation", "mixed", "real tuning", "real validation",
+                        "log tuning", "log validation"}) {
     for (const MethodStats& s : stats) {
       if (s.groups.count(g)) {
         group_names.push_back(g);
@@ -896,6 +954,16 @@ int main(int argc, char** argv) {
   std::mt19937_64 real_rng(config.seed + 1);
   for (BenchPair& p : MakeRealPairs(config.maps_dir, config.real_window, real_rng)) {
     pairs.push_back(std::move(p));
+  }
+  if (!config.no_logs && fs::is_directory(config.logs_dir)) {
+    try {
+      for (BenchPair& p : MakeLogPairs(config.logs_dir)) pairs.push_back(std::move(p));
+    } catch (const mrslam::InputError& e) {
+      std::cerr << "cannot make the log pairs: " << e.what() << "\n";
+      return mrslam::kExitBadInput;
+    }
+  } else if (!config.no_logs) {
+    std::cerr << "no log pairs: " << config.logs_dir << " is not a folder\n";
   }
   KeepSplit(config.split, &pairs);
 
