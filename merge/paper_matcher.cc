@@ -408,6 +408,20 @@ class PairJudge {
              Format("similarity %.3f below %.3f", similarity, options_.accept_similarity), r);
     }
     if (!r->accepted || !options_.consistency.enabled) return;
+    JudgeConsistency(pose, r);
+    if (!r->accepted || !options_.uniqueness.enabled) return;
+    JudgeUniqueness(pose, r);
+  }
+
+  static void Reject(RejectReason reason, std::string detail, MergeResult* r) {
+    r->accepted = false;
+    r->reason = reason;
+    r->detail = std::move(detail);
+  }
+
+ private:
+  // The overlap-consistency check: walls of each map against the other's.
+  void JudgeConsistency(const Pose& pose, MergeResult* r) const {
     const OverlapConsistencyOptions& co = options_.consistency;
     const WallCheck ab = CheckWalls(check_bx_, check_by_, a_, dist_a_, pose, co.wall_tolerance);
     WallCheck check = ab;
@@ -435,9 +449,13 @@ class PairJudge {
                     co.min_wall_agreement),
              r);
     }
-    if (!r->accepted || !options_.uniqueness.enabled) return;
-    r->distinguishing_walls = DistinguishingWalls(check_bx_, check_by_, a_, dist_a_, pose,
-                                                  co.wall_tolerance, options_.uniqueness);
+  }
+
+  // The uniqueness check: shifted transforms must lose support, more than the conflicts.
+  void JudgeUniqueness(const Pose& pose, MergeResult* r) const {
+    r->distinguishing_walls =
+        DistinguishingWalls(check_bx_, check_by_, a_, dist_a_, pose,
+                            options_.consistency.wall_tolerance, options_.uniqueness);
     if (r->distinguishing_walls < options_.uniqueness.min_distinguishing_walls) {
       Reject(RejectReason::kAmbiguous,
              Format("a shifted transform loses only %g wall cells (need %g): the overlap does "
@@ -454,13 +472,6 @@ class PairJudge {
     }
   }
 
-  static void Reject(RejectReason reason, std::string detail, MergeResult* r) {
-    r->accepted = false;
-    r->reason = reason;
-    r->detail = std::move(detail);
-  }
-
- private:
   const ClassifiedGrid& a_;
   const ClassifiedGrid& b_;
   const PaperMatcherOptions& options_;
