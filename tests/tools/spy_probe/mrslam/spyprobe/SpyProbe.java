@@ -68,7 +68,15 @@ public final class SpyProbe {
   private static <T> T waitFor(String what, Check<T> check) throws Exception {
     long start = System.currentTimeMillis();
     for (int poll = 1; System.currentTimeMillis() - start < GIVE_UP_MS; ++poll) {
-      T value = onSwingThread(check);
+      T value = onSwingThread(() -> {
+        try {
+          return check.poll();
+        } catch (IndexOutOfBoundsException e) {
+          // lcm-spy adds rows to its table model from its LCM thread, not the Swing thread,
+          // so a read can meet a row half added: not there yet, poll again.
+          return null;
+        }
+      });
       if (value != null) return value;
       if (poll % 60 == 0) System.out.println("SPY_PROBE waiting for " + what + ": " + lastTable);
       Thread.sleep(POLL_MS);
@@ -155,7 +163,7 @@ public final class SpyProbe {
   // lcm-spy opens its viewer menu on a right click of a row; the plugin adds "Map image".
   private static GridPanel openMapPlugin(JTable table, String gridChannel, int grids)
       throws Exception {
-    onSwingThread(() -> {
+    waitFor("a right click on " + gridChannel + "'s row", () -> {
       table.dispatchEvent(rightClick(table, rowOf(table, gridChannel)));
       return Boolean.TRUE;
     });
