@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -323,6 +324,30 @@ std::vector<LogScan> SelectStretch(const CarmenLog& log, double from, double to)
     if (s.time >= from && (to < 0.0 || s.time <= to)) stretch.push_back(s);
   }
   return stretch;
+}
+
+std::vector<std::string> CarmenLogsIn(const std::string& dir) {
+  namespace fs = std::filesystem;
+  const auto is_log = [](const fs::path& path) {
+    std::string file = path.filename().string();
+    if (file.size() > 3 && file.compare(file.size() - 3, 3, ".gz") == 0)
+      file.resize(file.size() - 3);
+    const std::string extension = fs::path(file).extension().string();
+    return extension == ".log" || extension == ".clf";
+  };
+  std::error_code error;
+  std::vector<std::string> logs;
+  for (const auto& entry : fs::directory_iterator(dir, error)) {
+    if (entry.is_regular_file() && is_log(entry.path())) logs.push_back(entry.path().string());
+  }
+  if (error) throw InputError(dir + ": cannot list the folder: " + error.message());
+  std::sort(logs.begin(), logs.end());
+  return logs;
+}
+
+std::string CarmenLogName(const std::string& path) {
+  const std::string file = std::filesystem::path(path).filename().string();
+  return file.substr(0, file.find('.'));
 }
 
 }  // namespace datasets

@@ -40,6 +40,13 @@ CarmenLog ParseCarmenLog(std::istream& in, const std::string& name);
 // Scans with from <= time <= to (s since the first scan); to < 0 means to the end.
 std::vector<LogScan> SelectStretch(const CarmenLog& log, double from, double to);
 
+// The CARMEN logs in a folder (*.log, *.clf, either also .gz), sorted by path. Throws
+// InputError naming the folder when it cannot be listed.
+std::vector<std::string> CarmenLogsIn(const std::string& dir);
+// A log's name: its file name up to the first '.' ("intel-corrected" for
+// intel-corrected.log.gz).
+std::string CarmenLogName(const std::string& path);
+
 }  // namespace datasets
 }  // namespace mrslam
 

@@ -360,10 +360,13 @@ bool MakeRealPositive(const SourceMap& map_a, const SourceMap& map_b, int b_to_a
   return false;
 }
 
+// The five rotations of B in the real and log pairs: 13 degrees plus multiples of 72.
+double RealPairTheta(int k) { return NormalizeAngle((13.0 + 72.0 * k) * M_PI / 180.0); }
+constexpr int kRealPairRotations = 5;
+
 // Five rotated window pairs from each real re-mapped pair found under maps_dir.
 std::vector<BenchPair> MakeRealPairs(const std::string& maps_dir, int size, std::mt19937_64& rng) {
   std::vector<BenchPair> pairs;
-  const double thetas_deg[] = {0.0, 72.0, 144.0, 216.0, 288.0};
   for (const RealPairSpec& spec : kRealPairs) {
     const fs::path folder = fs::path(maps_dir) / spec.folder;
     SourceMap a, b;
@@ -376,9 +379,9 @@ std::vector<BenchPair> MakeRealPairs(const std::string& maps_dir, int size, std:
     }
     // Grid rows count from the image's bottom: B's row y is A's y + (Ha - Hb - dr).
     const int shift_x = spec.dc, shift_y = a.grid.height() - b.grid.height() - spec.dr;
-    for (double theta_deg : thetas_deg) {
+    for (int k = 0; k < kRealPairRotations; ++k) {
       BenchPair p;
-      const double theta = NormalizeAngle((theta_deg + 13.0) * M_PI / 180.0);
+      const double theta = RealPairTheta(k);
       if (MakeRealPositive(a, b, shift_x, shift_y, size, 0.5, theta, rng, &p)) {
         p.half = HalfOf(spec.folder);
         pairs.push_back(std::move(p));
@@ -391,12 +394,11 @@ std::vector<BenchPair> MakeRealPairs(const std::string& maps_dir, int size, std:
 // Each pair of log maps at the real pairs' five rotations (B turned on a canvas of its own).
 std::vector<BenchPair> MakeLogPairs(const std::string& logs_dir) {
   std::vector<BenchPair> pairs;
-  const double thetas_deg[] = {0.0, 72.0, 144.0, 216.0, 288.0};
   for (mrslam::merge::LogMapPair& log_pair :
        mrslam::merge::MakeLogMapPairs(logs_dir, mrslam::merge::LogMapPairOptions())) {
     const OccupancyGrid& b = log_pair.b;
-    for (const double theta_deg : thetas_deg) {
-      const double theta = NormalizeAngle((theta_deg + 13.0) * M_PI / 180.0);
+    for (int k = 0; k < kRealPairRotations; ++k) {
+      const double theta = RealPairTheta(k);
       const double ext = std::max(b.width(), b.height()) *
                          (std::fabs(std::cos(theta)) + std::fabs(std::sin(theta)));
       const int canvas = static_cast<int>(std::ceil(ext)) + 20;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 
 #include "common/errors.h"
 #include "datasets/carmen_log.h"
@@ -14,20 +13,11 @@ namespace mrslam {
 namespace merge {
 namespace {
 
-namespace fs = std::filesystem;
-
 struct StretchMap {
   OccupancyGrid map;
   Rigid2 map_to_reference;  // the SLAM's map frame -> the log's frame, best fit
   double residual_m = 0.0;  // ATE after that fit
 };
-
-bool IsLogFile(const fs::path& path) {
-  std::string file = path.filename().string();
-  if (file.size() > 3 && file.compare(file.size() - 3, 3, ".gz") == 0) file.resize(file.size() - 3);
-  const std::string extension = fs::path(file).extension().string();
-  return extension == ".log" || extension == ".clf";
-}
 
 StretchMap MapStretch(const datasets::CarmenLog& log, double from, double to,
                       const LogMapPairOptions& options) {
@@ -59,11 +49,11 @@ double SharedArea(const OccupancyGrid& a, const OccupancyGrid& b, const Rigid2& 
   return static_cast<double>(shared) * a.resolution() * a.resolution();
 }
 
-void AddPairsOfLog(const fs::path& path, const LogMapPairOptions& options,
+void AddPairsOfLog(const std::string& path, const LogMapPairOptions& options,
                    std::vector<LogMapPair>* pairs) {
-  const datasets::CarmenLog log = datasets::ReadCarmenLog(path.string());
+  const datasets::CarmenLog log = datasets::ReadCarmenLog(path);
   if (log.scans.empty()) return;
-  const std::string name = path.filename().string().substr(0, path.filename().string().find('.'));
+  const std::string name = datasets::CarmenLogName(path);
   const std::string short_name = name.substr(0, name.find('-'));
   const double span = log.scans.back().time;
   std::vector<StretchMap> maps;
@@ -96,15 +86,10 @@ void AddPairsOfLog(const fs::path& path, const LogMapPairOptions& options,
 
 std::vector<LogMapPair> MakeLogMapPairs(const std::string& logs_dir,
                                         const LogMapPairOptions& options) {
-  std::vector<fs::path> logs;
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(logs_dir, error)) {
-    if (entry.is_regular_file() && IsLogFile(entry.path())) logs.push_back(entry.path());
-  }
-  if (error) throw InputError(logs_dir + ": cannot list the folder: " + error.message());
-  std::sort(logs.begin(), logs.end());
   std::vector<LogMapPair> pairs;
-  for (const fs::path& path : logs) AddPairsOfLog(path, options, &pairs);
+  for (const std::string& path : datasets::CarmenLogsIn(logs_dir)) {
+    AddPairsOfLog(path, options, &pairs);
+  }
   return pairs;
 }
 

@@ -16,11 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string LogName(const fs::path& path) {
-  const std::string file = path.filename().string();
-  return file.substr(0, file.find('.'));
-}
-
 // "intel" selects intel-corrected.log.gz as well as a log named intel.log.
 bool Selected(const std::string& name, const std::vector<std::string>& only) {
   if (only.empty()) return true;
@@ -29,29 +24,15 @@ bool Selected(const std::string& name, const std::vector<std::string>& only) {
   });
 }
 
-bool IsLogFile(const fs::path& path) {
-  std::string file = path.filename().string();
-  if (file.size() > 3 && file.compare(file.size() - 3, 3, ".gz") == 0) {
-    file.resize(file.size() - 3);
-  }
-  const std::string extension = fs::path(file).extension().string();
-  return extension == ".log" || extension == ".clf";
-}
-
 std::vector<fs::path> FindLogs(const LogCaseOptions& options) {
-  std::error_code error;
   std::vector<fs::path> logs;
-  for (const auto& entry : fs::directory_iterator(options.logs_dir, error)) {
-    if (!entry.is_regular_file() || !IsLogFile(entry.path())) continue;
-    if (!Selected(LogName(entry.path()), options.only)) continue;
-    logs.push_back(entry.path());
+  for (const std::string& path : datasets::CarmenLogsIn(options.logs_dir)) {
+    if (Selected(datasets::CarmenLogName(path), options.only)) logs.push_back(path);
   }
-  if (error) throw InputError(options.logs_dir + ": cannot list the folder: " + error.message());
   if (logs.empty()) {
     throw InputError(options.logs_dir + ": no CARMEN log (*.log, *.log.gz, *.clf) here" +
                      (options.only.empty() ? "" : " of those --only names"));
   }
-  std::sort(logs.begin(), logs.end());
   return logs;
 }
 
@@ -87,9 +68,10 @@ nlohmann::json RunLogCases(const LogCaseOptions& options) {
           run.scan_ms.empty()
               ? 0.0
               : std::accumulate(run.scan_ms.begin(), run.scan_ms.end(), 0.0) / run.scan_ms.size();
-      if (options.print) PrintRow(LogName(path), seed, figures, amortised_ms);
+      if (options.print)
+        PrintRow(datasets::CarmenLogName(path.string()), seed, figures, amortised_ms);
       nlohmann::json row = datasets::OfflineFiguresJson(log, figures);
-      row["scenario"] = "log:" + LogName(path);
+      row["scenario"] = "log:" + datasets::CarmenLogName(path.string());
       row["seed"] = seed;
       results.push_back(std::move(row));
     }
