@@ -2,6 +2,7 @@
 add_library(mrslam_slam
   line_landmarks.cc
   log_odds_grid.cc
+  correlative_search.cc
   loop_closure.cc
   multi_resolution_map.cc
   pose_graph.cc

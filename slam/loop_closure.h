@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/rigid2.h"
+#include "slam/correlative_search.h"
 #include "slam/multi_resolution_map.h"
 #include "slam/scan_matcher.h"
 
@@ -59,9 +60,9 @@ struct LoopMatch {
   double inside_fraction = 0.0;
 };
 
-// Finds a scan's pose in a small map built from older scans: a brute-force correlative
-// search over a window (rotating the returns once per angle, scoring cell probabilities on
-// a coarse level), then ScanMatcher's Gauss-Newton without prior. Rejects poor, ambiguous
+// Finds a scan's pose in a small map built from older scans: a correlative search over a
+// window (CorrelativeSearch: every rotation and cell offset scored on a coarse level, by
+// branch and bound), then ScanMatcher's Gauss-Newton without prior. Rejects poor, ambiguous
 // or unconstrained matches: a false loop closure is far worse than none.
 class LoopCloser {
  public:
@@ -77,6 +78,8 @@ class LoopCloser {
  private:
   LoopClosureOptions options_;
   ScanMatcher refiner_;
+  // The search's pooled grids, kept to reuse their storage: a LoopCloser serves one thread.
+  mutable CorrelativeSearch search_;
 };
 
 }  // namespace slam

@@ -7,6 +7,7 @@ mrslam_add_catch_test(slam_tests slam
   SOURCES
     log_odds_grid_test.cc
     line_landmarks_test.cc
+    correlative_search_test.cc
     loop_closure_test.cc
     multi_resolution_map_test.cc
     pose_graph_test.cc
