@@ -35,23 +35,36 @@ void CorrelativeSearch::Prepare(const LogOddsGrid& grid, const std::vector<Eigen
   depth_ = DepthFor(steps_);
   const int angular_steps = static_cast<int>(std::ceil(window.angular / window.angular_step));
   num_points_ = points.size();
-  // Squares reach up to 2^depth - 1 cells past their corner: hold that much below the grid.
-  const int pad = (1 << depth_) - 1;
-  origin_x_ = grid.min_x() - pad;
-  origin_y_ = grid.min_y() - pad;
-  width_ = grid.width() + pad;
-  height_ = grid.height() + pad;
   angles_.clear();
-  cells_.assign(2 * angular_steps + 1, {});
+  std::vector<std::vector<Eigen::Vector2i>> cells(2 * angular_steps + 1);
+  Eigen::Vector2i low(grid.min_x(), grid.min_y());
+  Eigen::Vector2i high(grid.min_x() + grid.width() - 1, grid.min_y() + grid.height() - 1);
+  // Squares reach up to 2^depth - 1 cells past their corner: hold that much below the grid.
+  low -= Eigen::Vector2i::Constant((1 << depth_) - 1);
   for (int a = -angular_steps; a <= angular_steps; ++a) {
     const double angle = initial.angle() + a * window.angular_step;
     angles_.push_back(angle);
     const Rigid2 rotated(initial.translation(), angle);
-    std::vector<Eigen::Vector2i>& cells = cells_[a + angular_steps];
     for (const Eigen::Vector2d& point : points) {
       const Eigen::Vector2d p = rotated * point;
-      cells.emplace_back(static_cast<int>(std::floor(p.x() * inv)) - origin_x_,
-                         static_cast<int>(std::floor(p.y() * inv)) - origin_y_);
+      const Eigen::Vector2i cell(static_cast<int>(std::floor(p.x() * inv)),
+                                 static_cast<int>(std::floor(p.y() * inv)));
+      cells[a + angular_steps].push_back(cell);
+      low = low.cwiseMin(cell - Eigen::Vector2i::Constant(steps_));
+      high = high.cwiseMax(cell + Eigen::Vector2i::Constant(steps_));
+    }
+  }
+  // The region holds the grid and every cell a lookup of the window can reach, so that
+  // the sums need no bounds checks.
+  origin_x_ = low.x();
+  origin_y_ = low.y();
+  width_ = high.x() - low.x() + 1;
+  height_ = high.y() - low.y() + 1;
+  flat_.assign(cells.size(), {});
+  for (size_t r = 0; r < cells.size(); ++r) {
+    for (const Eigen::Vector2i& cell : cells[r]) {
+      flat_[r].push_back(static_cast<ptrdiff_t>(cell.y() - origin_y_) * width_ +
+                         (cell.x() - origin_x_));
     }
   }
   PoolLevels(grid);
@@ -97,21 +110,16 @@ void CorrelativeSearch::PoolLevels(const LogOddsGrid& grid) {
 }
 
 double CorrelativeSearch::SumAt(int depth, int rotation, int dx, int dy) const {
-  const float* level = levels_[depth].data();
+  const float* shifted = levels_[depth].data() + static_cast<ptrdiff_t>(dy) * width_ + dx;
   double sum = 0.0;
-  for (const Eigen::Vector2i& cell : cells_[rotation]) {
-    const int x = cell.x() + dx, y = cell.y() + dy;
-    const bool inside = static_cast<unsigned>(x) < static_cast<unsigned>(width_) &&
-                        static_cast<unsigned>(y) < static_cast<unsigned>(height_);
-    sum += inside ? level[static_cast<size_t>(y) * width_ + x] : outside_;
-  }
+  for (const ptrdiff_t index : flat_[rotation]) sum += shifted[index];
   return sum;
 }
 
 std::vector<CorrelativeSearch::Square> CorrelativeSearch::TopSquares() const {
   std::vector<Square> squares;
   const int width = 1 << depth_;
-  for (int r = 0; r < static_cast<int>(cells_.size()); ++r) {
+  for (int r = 0; r < static_cast<int>(flat_.size()); ++r) {
     for (int dy = -steps_; dy <= steps_; dy += width) {
       for (int dx = -steps_; dx <= steps_; dx += width) {
         squares.push_back({r, dx, dy, depth_, SumAt(depth_, r, dx, dy)});
@@ -160,15 +168,17 @@ void Descend(Squares* squares, const Visit& visit) {
 
 }  // namespace
 
-SearchCandidate CorrelativeSearch::Best() const {
-  if (num_points_ == 0 || cells_.empty()) return SearchCandidate();
+SearchCandidate CorrelativeSearch::Best(double floor) const {
+  if (num_points_ == 0 || flat_.empty()) return SearchCandidate();
   int best_rotation = -1, best_dx = 0, best_dy = 0;
-  double best_sum = -1.0;
+  // A hair below the floor's sum, so that the pose that scored exactly the floor (its sum
+  // divided and multiplied back may round up) is still found.
+  double best_sum = floor * static_cast<double>(num_points_) * (1.0 - 1e-9);
   // Returns false once nothing further can win (a sorted list's later squares bound less).
   std::function<bool(const Square&)> visit = [&](const Square& square) -> bool {
     if (square.bound < best_sum) return false;
     if (square.depth == 0) {
-      if (square.bound > best_sum ||
+      if (best_rotation < 0 || square.bound > best_sum ||
           SearchedBefore(square.rotation, square.dx, square.dy, best_rotation, best_dx, best_dy)) {
         best_sum = square.bound;
         best_rotation = square.rotation;
@@ -183,6 +193,7 @@ SearchCandidate CorrelativeSearch::Best() const {
   };
   std::vector<Square> top = TopSquares();
   Descend(&top, visit);
+  if (best_rotation < 0) return SearchCandidate();
   return ToCandidate(best_rotation, best_dx, best_dy, best_sum);
 }
 

@@ -38,8 +38,9 @@ class CorrelativeSearch {
   // Prepares the pooled grids of `grid` for `points` (robot frame) placed near `initial`.
   void Prepare(const LogOddsGrid& grid, const std::vector<Eigen::Vector2d>& points,
                const Rigid2& initial, const SearchWindow& window);
-  // The best pose of the window; not found() when there are no points.
-  SearchCandidate Best() const;
+  // The best pose of the window; not found() when there are no points or none scores at
+  // least `floor` (a score known to be reached, e.g. in a smaller window, prunes early).
+  SearchCandidate Best(double floor = 0.0) const;
   // Whether a pose further than `distance` (m, by offset) from `best` scores more than
   // best.score / ratio, i.e. whether best.score < ratio * that score: a place nearly as good.
   bool HasRival(const SearchCandidate& best, double distance, double ratio) const;
@@ -60,15 +61,14 @@ class CorrelativeSearch {
   int depth_ = 0;  // squares at the top are 2^depth_ cells wide
   std::vector<double> angles_;
   size_t num_points_ = 0;
-  // Every rotation's points as cells of the region, at offset (0, 0).
-  std::vector<std::vector<Eigen::Vector2i>> cells_;
-  // The region held: absolute cells [origin_x_, origin_x_ + width_) x [origin_y_, ...), big
-  // enough that every lookup of the window lands inside.
+  // Every rotation's points as flat indices into the region, at offset (0, 0).
+  std::vector<std::vector<ptrdiff_t>> flat_;
+  // The region held: absolute cells [origin_x_, origin_x_ + width_) x [origin_y_, ...).
   int origin_x_ = 0, origin_y_ = 0, width_ = 0, height_ = 0;
   // levels_[d]: at each cell the largest probability over the 2^d x 2^d cells from it up.
   std::vector<std::vector<float>> levels_;
   std::vector<float> row_max_;  // scratch of PoolLevels
-  float outside_ = 0.0f;        // the least probability: every cell outside the region
+  float outside_ = 0.0f;        // the least probability: every cell outside the grid
 };
 
 }  // namespace slam
