@@ -34,6 +34,8 @@ slam::SlamOptions SlamOptionsForScanSpacing(double scan_spacing, const slam::Sla
       std::max(1, static_cast<int>(std::lround(base.loop_closure.min_node_gap / ratio)));
   options.loop_closure.linear_window = base.loop_closure.linear_window * ratio;
   options.loop_closure.angular_window = base.loop_closure.angular_window * ratio;
+  // Fewer matches per metre gather more drift per metre.
+  options.loop_closure.linear_growth_per_metre = base.loop_closure.linear_growth_per_metre * ratio;
   return options;
 }
 

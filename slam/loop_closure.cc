@@ -42,28 +42,64 @@ void ScoreOnFinestLevel(const MultiResolutionMap& submap,
 LoopCloser::LoopCloser(const LoopClosureOptions& options, const ScanMatcherOptions& matcher_options)
     : options_(options), refiner_(matcher_options) {
   if (!(options.linear_window >= 0.0) || !(options.angular_window >= 0.0) ||
+      !(options.linear_growth_per_metre >= 0.0) || !(options.angular_growth_per_metre >= 0.0) ||
+      !(options.max_linear_window >= 0.0) || !(options.max_angular_window >= 0.0) ||
       !(options.angular_step > 0.0) || options.max_search_points < 1 || options.every_n_nodes < 1 ||
       options.min_node_gap < 1 || options.search_level < 0) {
     throw std::invalid_argument("LoopClosureOptions: windows >= 0, steps and counts > 0");
   }
 }
 
-std::optional<LoopMatch> LoopCloser::Match(const MultiResolutionMap& submap,
-                                           const std::vector<Eigen::Vector2d>& points,
-                                           const Rigid2& initial) const {
-  if (points.empty() || submap.empty()) return std::nullopt;
-  const LogOddsGrid& grid = submap.level(std::min(options_.search_level, submap.num_levels() - 1));
+std::vector<Eigen::Vector2d> LoopCloser::Subsampled(
+    const std::vector<Eigen::Vector2d>& points) const {
   const size_t stride =
       std::max<size_t>(1, points.size() / static_cast<size_t>(options_.max_search_points));
   std::vector<Eigen::Vector2d> sparse;
   for (size_t i = 0; i < points.size(); i += stride) sparse.push_back(points[i]);
+  return sparse;
+}
 
+SearchWindow LoopCloser::WindowAfter(double path_length) const {
   SearchWindow window;
-  window.linear = options_.linear_window;
-  window.angular = options_.angular_window;
+  const double length = std::max(0.0, path_length);
+  window.linear = std::min(std::max(options_.max_linear_window, options_.linear_window),
+                           options_.linear_window + options_.linear_growth_per_metre * length);
+  window.angular = std::min(std::max(options_.max_angular_window, options_.angular_window),
+                            options_.angular_window + options_.angular_growth_per_metre * length);
   window.angular_step = options_.angular_step;
+  return window;
+}
+
+std::optional<LoopMatch> LoopCloser::Match(const MultiResolutionMap& submap,
+                                           const std::vector<Eigen::Vector2d>& points,
+                                           const Rigid2& initial, double path_length,
+                                           bool near) const {
+  if (points.empty() || submap.empty()) return std::nullopt;
+  const std::vector<Eigen::Vector2d> sparse = Subsampled(points);
+  // The tight window first: where it finds the closure, a wider one could only add rivals.
+  const SearchWindow tight = WindowAfter(0.0);
+  double tight_best = 0.0;
+  std::optional<LoopMatch> match;
+  if (near) match = MatchInWindow(submap, points, sparse, initial, tight, &tight_best);
+  const SearchWindow grown = WindowAfter(path_length);
+  if (!match && (grown.linear > tight.linear || grown.angular > tight.angular)) {
+    // The wider window holds the tight one: its best scores at least as well.
+    match = MatchInWindow(submap, points, sparse, initial, grown, &tight_best);
+  }
+  return match;
+}
+
+std::optional<LoopMatch> LoopCloser::MatchInWindow(const MultiResolutionMap& submap,
+                                                   const std::vector<Eigen::Vector2d>& points,
+                                                   const std::vector<Eigen::Vector2d>& sparse,
+                                                   const Rigid2& initial,
+                                                   const SearchWindow& window,
+                                                   double* best_score) const {
+  const LogOddsGrid& grid = submap.level(std::min(options_.search_level, submap.num_levels() - 1));
   search_.Prepare(grid, sparse, initial, window);
-  const SearchCandidate best = search_.Best();
+  const SearchCandidate best = search_.Best(*best_score);
+  if (!best.found()) return std::nullopt;
+  *best_score = best.score;
   if (search_.HasRival(best, options_.ambiguity_distance, options_.min_ambiguity_ratio)) {
     return std::nullopt;
   }

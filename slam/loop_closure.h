@@ -22,7 +22,8 @@ struct LoopClosureOptions {
   // path), so that a closure links the present to a part of the map made much earlier,
   // not to nodes a few metres back that the front end already matches against...
   int min_node_gap = 60;
-  // ...and lie within this distance of the newest node's pose (their optimised poses).
+  // ...and lie within this distance of the newest node's pose (their optimised poses),
+  // grown as the window is (below) with the path between them.
   double search_radius = 2.0;  // m
   // The scans rendered into the small map matched against: the closest candidate and up to
   // this many nodes either side of it (older than min_node_gap too).
@@ -32,7 +33,19 @@ struct LoopClosureOptions {
   // rotation +-angular_window in angular_step.
   double linear_window = 0.4;    // m
   double angular_window = 0.12;  // rad (about 7 degrees)
-  double angular_step = 0.01;    // rad
+  // The drift a chain of front-end matches can gather grows with its length, so where the
+  // window above finds no closure the search is repeated with the radius and windows grown
+  // by these per metre of path between the candidate and the newest node, up to the caps:
+  // a long loop is searched as far as its drift can have carried the robot. The defaults
+  // suit a node every map_update_distance; sparser logs scale the translation's growth with
+  // their spacing (datasets::SlamOptionsForScanSpacing: 3 % on the corrected logs, whose
+  // 150 m loop at ACES drifted 4.8 m). The rotation grows as the front end's rotational
+  // drift on the real logs (about 1 mrad per m).
+  double linear_growth_per_metre = 0.01;    // m per m of path
+  double angular_growth_per_metre = 0.001;  // rad per m of path
+  double max_linear_window = 8.0;           // m
+  double max_angular_window = 0.5;          // rad
+  double angular_step = 0.01;               // rad
   int search_level = 1;
   int max_search_points = 250;  // returns used by the search, evenly subsampled
   // Acceptance, after the refinement on the finest level: the mean map probability at the
@@ -68,14 +81,30 @@ class LoopCloser {
  public:
   LoopCloser(const LoopClosureOptions& options, const ScanMatcherOptions& matcher_options);
 
-  // points: returns in the robot frame; initial: the current estimate in the map's frame.
+  // points: returns in the robot frame; initial: the current estimate in the map's frame,
+  // `path_length` metres of travel after the submap's scans (the windows grow with it).
+  // Without `near` (the submap's nodes are further than search_radius) only the grown
+  // window is searched: the tight one would meet the older scans from afar, where a
+  // look-alike fits as well as the place itself.
   std::optional<LoopMatch> Match(const MultiResolutionMap& submap,
-                                 const std::vector<Eigen::Vector2d>& points,
-                                 const Rigid2& initial) const;
+                                 const std::vector<Eigen::Vector2d>& points, const Rigid2& initial,
+                                 double path_length = 0.0, bool near = true) const;
+  // The window searched after path_length metres of travel.
+  SearchWindow WindowAfter(double path_length) const;
 
   const LoopClosureOptions& options() const { return options_; }
 
  private:
+  // Every n-th point, so that the search scores at most max_search_points.
+  std::vector<Eigen::Vector2d> Subsampled(const std::vector<Eigen::Vector2d>& points) const;
+  // One search over `window` with `sparse` (the points subsampled), refined with `points`.
+  // best_score: in, a score the window's best reaches; out, that best's score.
+  std::optional<LoopMatch> MatchInWindow(const MultiResolutionMap& submap,
+                                         const std::vector<Eigen::Vector2d>& points,
+                                         const std::vector<Eigen::Vector2d>& sparse,
+                                         const Rigid2& initial, const SearchWindow& window,
+                                         double* best_score) const;
+
   LoopClosureOptions options_;
   ScanMatcher refiner_;
   // The search's pooled grids, kept to reuse their storage: a LoopCloser serves one thread.

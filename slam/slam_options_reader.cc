@@ -65,6 +65,10 @@ void ReadLoopClosureMap(Section s, LoopClosureOptions* o) {
   s.OptionalCount("submap_half_width", &o->submap_half_width, 0);
   s.OptionalNonNegative("linear_window", &o->linear_window, "m");
   s.OptionalNonNegative("angular_window", &o->angular_window, "rad");
+  s.OptionalNonNegative("linear_growth_per_metre", &o->linear_growth_per_metre, "m per m");
+  s.OptionalNonNegative("angular_growth_per_metre", &o->angular_growth_per_metre, "rad per m");
+  s.OptionalNonNegative("max_linear_window", &o->max_linear_window, "m");
+  s.OptionalNonNegative("max_angular_window", &o->max_angular_window, "rad");
   s.OptionalPositive("angular_step", &o->angular_step, "rad");
   s.OptionalCount("search_level", &o->search_level, 0, 7);
   s.OptionalCount("max_search_points", &o->max_search_points, 1);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace mrslam {
@@ -364,22 +365,21 @@ bool SlamProcessor::TryLoopClosure(int node) {
   const LoopClosureOptions& o = options_.loop_closure;
   const int newest_candidate = node - o.min_node_gap;
   if (newest_candidate < 0) return false;
-  const Eigen::Vector2d at = graph_.pose(node).translation();
-  int closest = -1;
-  double closest_distance = o.search_radius;
-  for (const int i : NodesNear(at, o.search_radius, newest_candidate)) {
-    const double distance = (graph_.pose(i).translation() - at).norm();
-    if (distance < closest_distance) {
-      closest = i;
-      closest_distance = distance;
-    }
+  // Metres of travel from each older node to this one, through the nodes between.
+  std::vector<double> path(node + 1, 0.0);
+  for (int i = node - 1; i >= 0; --i) {
+    path[i] =
+        path[i + 1] + (graph_.pose(i + 1).translation() - graph_.pose(i).translation()).norm();
   }
+  double closest_distance = 0.0;
+  const int closest = ClosestLoopCandidate(node, path, &closest_distance);
   if (closest < 0) return false;
   ++counters_.loop_searches;
   const int last = std::min(newest_candidate, closest + o.submap_half_width);
   RebuildFromNodes(std::max(0, closest - o.submap_half_width), last, graph_.poses(), &loop_submap_);
   const std::optional<LoopMatch> match =
-      loop_closer_.Match(loop_submap_, node_scans_[node].hits, graph_.pose(node));
+      loop_closer_.Match(loop_submap_, node_scans_[node].hits, graph_.pose(node), path[closest],
+                         closest_distance <= o.search_radius);
   if (!match) return false;
   PoseConstraint loop;
   loop.from = closest;
@@ -392,6 +392,26 @@ bool SlamProcessor::TryLoopClosure(int node) {
   graph_.AddConstraint(loop);
   ++counters_.loop_closures;
   return true;
+}
+
+int SlamProcessor::ClosestLoopCandidate(int node, const std::vector<double>& path,
+                                        double* distance_out) const {
+  const LoopClosureOptions& o = options_.loop_closure;
+  const Eigen::Vector2d at = graph_.pose(node).translation();
+  const double base_window = loop_closer_.WindowAfter(0.0).linear;
+  int closest = -1;
+  double closest_distance = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= node - o.min_node_gap; ++i) {
+    const double distance = (graph_.pose(i).translation() - at).norm();
+    // The radius widens as the window does: the drift moves where the old scans appear.
+    const double radius = o.search_radius + loop_closer_.WindowAfter(path[i]).linear - base_window;
+    if (distance < radius && distance < closest_distance) {
+      closest = i;
+      closest_distance = distance;
+    }
+  }
+  *distance_out = closest_distance;
+  return closest;
 }
 
 void SlamProcessor::OptimizeAndRebuild(int first_free_node) {

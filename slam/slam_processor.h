@@ -215,6 +215,9 @@ class SlamProcessor {
   bool ObserveLines(int node, int* oldest_observer = nullptr);
   // Returns true when a closure was added.
   bool TryLoopClosure(int node);
+  // The older node (at least min_node_gap back) nearest to `node` within the loop search
+  // radius grown with its path (path[i]: travel from node i), or -1; sets its distance.
+  int ClosestLoopCandidate(int node, const std::vector<double>& path, double* distance) const;
   // Returns the oldest node a new local constraint ties `node` to; `node` when none.
   int AddLocalConstraints(int node);
   // Nodes 0..newest whose optimised poses lie within radius of `at`, in index order.

@@ -14,15 +14,27 @@ using testing::MapFromScans;
 using testing::Returns;
 using testing::SegmentWorld;
 
+// A submap of three scans of the furnished room, and the returns of a fourth scan at truth.
+struct RoomCase {
+  SegmentWorld world = testing::MakeRoomWithFurniture();
+  Rigid2 truth = Rigid2(3.5, 2.5, 1.0);
+  MultiResolutionMap submap;
+  std::vector<Eigen::Vector2d> points;
+  explicit RoomCase(std::mt19937_64* rng)
+      : submap(MapFromScans(world,
+                            {Rigid2(2.0, 3.0, 0.3), Rigid2(3.0, 3.5, -0.5), Rigid2(4.0, 3.0, 2.0)},
+                            0.01, rng)),
+        points(Returns(world.Scan(truth, 0.0, 0.01, rng))) {}
+};
+
 TEST_CASE("loop closure finds a known offset between scans of a synthetic room",
           "[slam][loop_closure]") {
-  const SegmentWorld world = testing::MakeRoomWithFurniture();
   std::mt19937_64 rng(11);
-  const MultiResolutionMap submap = MapFromScans(
-      world, {Rigid2(2.0, 3.0, 0.3), Rigid2(3.0, 3.5, -0.5), Rigid2(4.0, 3.0, 2.0)}, 0.01, &rng);
+  const RoomCase room(&rng);
+  const MultiResolutionMap& submap = room.submap;
+  const std::vector<Eigen::Vector2d>& points = room.points;
+  const Rigid2& truth = room.truth;
   const LoopCloser closer(LoopClosureOptions{}, ScanMatcherOptions{});
-  const Rigid2 truth(3.5, 2.5, 1.0);
-  const std::vector<Eigen::Vector2d> points = Returns(world.Scan(truth, 0.0, 0.01, &rng));
   // Drift of up to 0.3 m and 6 degrees, in every direction.
   for (const Rigid2& drift :
        {Rigid2(0.3, -0.2, 0.1), Rigid2(-0.25, 0.25, -0.1), Rigid2(0.0, 0.3, 0.05), Rigid2()}) {
@@ -35,6 +47,27 @@ TEST_CASE("loop closure finds a known offset between scans of a synthetic room",
     CHECK(match->score > closer.options().min_score);
     CHECK(match->covariance.determinant() > 0.0);
   }
+}
+
+TEST_CASE("loop closure searches as far as the drift of a long path can reach",
+          "[slam][loop_closure]") {
+  std::mt19937_64 rng(14);
+  const RoomCase room(&rng);
+  const MultiResolutionMap& submap = room.submap;
+  const std::vector<Eigen::Vector2d>& points = room.points;
+  const Rigid2& truth = room.truth;
+  const LoopCloser closer(LoopClosureOptions{}, ScanMatcherOptions{});
+  // 1.1 m and 8 degrees off: beyond the tight window, within the one grown over 100 m.
+  const Rigid2 initial = Rigid2(1.1, -0.2, 0.0) * truth * Rigid2(0.0, 0.0, 0.14);
+  CHECK(closer.WindowAfter(0.0).linear < 1.1);
+  CHECK(closer.WindowAfter(100.0).linear > 1.3);
+  CHECK(closer.WindowAfter(1e6).linear == closer.options().max_linear_window);
+  const std::optional<LoopMatch> near = closer.Match(submap, points, initial, 0.0);
+  CHECK_FALSE((near && (near->pose.translation() - truth.translation()).norm() < 0.05));
+  const std::optional<LoopMatch> far = closer.Match(submap, points, initial, 100.0);
+  REQUIRE(far.has_value());
+  CHECK((far->pose.translation() - truth.translation()).norm() < 0.02);
+  CHECK(std::abs(NormalizeAngle(far->pose.angle() - truth.angle())) < 0.005);
 }
 
 TEST_CASE("loop closure rejects a scan of another room", "[slam][loop_closure]") {
@@ -71,6 +104,9 @@ TEST_CASE("loop closure options are checked", "[slam][loop_closure]") {
   CHECK_THROWS_AS(LoopCloser(options, ScanMatcherOptions{}), std::invalid_argument);
   options = LoopClosureOptions{};
   options.every_n_nodes = 0;
+  CHECK_THROWS_AS(LoopCloser(options, ScanMatcherOptions{}), std::invalid_argument);
+  options = LoopClosureOptions{};
+  options.linear_growth_per_metre = -0.01;
   CHECK_THROWS_AS(LoopCloser(options, ScanMatcherOptions{}), std::invalid_argument);
 }
 
