@@ -23,6 +23,9 @@ OccupancyGrid BuildReferenceMap(const std::vector<LogScan>& scans, const slam::S
   return builder.Map();
 }
 
+constexpr double kLinearGrowthPerRatio = 0.01;    // m per m of path
+constexpr double kAngularGrowthPerMetre = 0.001;  // rad per m of path
+
 }  // namespace
 
 slam::SlamOptions SlamOptionsForScanSpacing(double scan_spacing, const slam::SlamOptions& base) {
@@ -34,8 +37,16 @@ slam::SlamOptions SlamOptionsForScanSpacing(double scan_spacing, const slam::Sla
       std::max(1, static_cast<int>(std::lround(base.loop_closure.min_node_gap / ratio)));
   options.loop_closure.linear_window = base.loop_closure.linear_window * ratio;
   options.loop_closure.angular_window = base.loop_closure.angular_window * ratio;
-  // Fewer matches per metre gather more drift per metre.
-  options.loop_closure.linear_growth_per_metre = base.loop_closure.linear_growth_per_metre * ratio;
+  // Fewer matches per metre gather more drift per metre, and a loop of the sparse logs can
+  // come back metres off: the loop search grows its window with the path since the older
+  // scans, by 1 % per metre per unit of the ratio (3 % on the corrected logs) and by the
+  // front end's rotational drift on them (about 1 mrad per metre).
+  // Growth the options already ask for is kept.
+  slam::LoopClosureOptions& loop = options.loop_closure;
+  if (ratio > 1.0 && loop.linear_growth_per_metre == 0.0 && loop.angular_growth_per_metre == 0.0) {
+    loop.linear_growth_per_metre = kLinearGrowthPerRatio * ratio;
+    loop.angular_growth_per_metre = kAngularGrowthPerMetre;
+  }
   return options;
 }
 

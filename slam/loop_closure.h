@@ -34,18 +34,18 @@ struct LoopClosureOptions {
   double linear_window = 0.4;    // m
   double angular_window = 0.12;  // rad (about 7 degrees)
   // The drift a chain of front-end matches can gather grows with its length, so where the
-  // window above finds no closure the search is repeated with the radius and windows grown
-  // by these per metre of path between the candidate and the newest node, up to the caps:
-  // a long loop is searched as far as its drift can have carried the robot. The defaults
-  // suit a node every map_update_distance; sparser logs scale the translation's growth with
-  // their spacing (datasets::SlamOptionsForScanSpacing: 3 % on the corrected logs, whose
-  // 150 m loop at ACES drifted 4.8 m). The rotation grows as the front end's rotational
-  // drift on the real logs (about 1 mrad per m).
-  double linear_growth_per_metre = 0.01;    // m per m of path
-  double angular_growth_per_metre = 0.001;  // rad per m of path
-  double max_linear_window = 8.0;           // m
-  double max_angular_window = 0.5;          // rad
-  double angular_step = 0.01;               // rad
+  // window above finds no closure the search can be repeated with the radius and windows
+  // grown by these per metre of path between the candidate and the newest node, up to the
+  // caps: a long loop is searched as far as its drift can have carried the robot. Off by
+  // default: with a node every map_update_distance the drift between closures stays within
+  // the tight window, and a wider search only adds look-alikes (an exploration of the
+  // Intel lab's plan merged a robot 0.9 m off after one). The sparse real logs turn it on
+  // (datasets::SlamOptionsForScanSpacing), where ACES's 150 m loop drifted 4.8 m.
+  double linear_growth_per_metre = 0.0;   // m per m of path
+  double angular_growth_per_metre = 0.0;  // rad per m of path
+  double max_linear_window = 8.0;         // m
+  double max_angular_window = 0.5;        // rad
+  double angular_step = 0.01;             // rad
   int search_level = 1;
   int max_search_points = 250;  // returns used by the search, evenly subsampled
   // Acceptance, after the refinement on the finest level: the mean map probability at the

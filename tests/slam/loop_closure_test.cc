@@ -56,7 +56,10 @@ TEST_CASE("loop closure searches as far as the drift of a long path can reach",
   const MultiResolutionMap& submap = room.submap;
   const std::vector<Eigen::Vector2d>& points = room.points;
   const Rigid2& truth = room.truth;
-  const LoopCloser closer(LoopClosureOptions{}, ScanMatcherOptions{});
+  LoopClosureOptions options;
+  options.linear_growth_per_metre = 0.01;
+  options.angular_growth_per_metre = 0.001;
+  const LoopCloser closer(options, ScanMatcherOptions{});
   // 1.1 m and 8 degrees off: beyond the tight window, within the one grown over 100 m.
   const Rigid2 initial = Rigid2(1.1, -0.2, 0.0) * truth * Rigid2(0.0, 0.0, 0.14);
   CHECK(closer.WindowAfter(0.0).linear < 1.1);
