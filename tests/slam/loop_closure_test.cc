@@ -31,19 +31,16 @@ TEST_CASE("loop closure finds a known offset between scans of a synthetic room",
           "[slam][loop_closure]") {
   std::mt19937_64 rng(11);
   const RoomCase room(&rng);
-  const MultiResolutionMap& submap = room.submap;
-  const std::vector<Eigen::Vector2d>& points = room.points;
-  const Rigid2& truth = room.truth;
   const LoopCloser closer(LoopClosureOptions{}, ScanMatcherOptions{});
   // Drift of up to 0.3 m and 6 degrees, in every direction.
   for (const Rigid2& drift :
        {Rigid2(0.3, -0.2, 0.1), Rigid2(-0.25, 0.25, -0.1), Rigid2(0.0, 0.3, 0.05), Rigid2()}) {
-    const Rigid2 initial = truth * drift;
-    const std::optional<LoopMatch> match = closer.Match(submap, points, initial);
+    const Rigid2 initial = room.truth * drift;
+    const std::optional<LoopMatch> match = closer.Match(room.submap, room.points, initial);
     INFO("drift " << drift.x() << ", " << drift.y() << ", " << drift.angle());
     REQUIRE(match.has_value());
-    CHECK((match->pose.translation() - truth.translation()).norm() < 0.02);
-    CHECK(std::abs(NormalizeAngle(match->pose.angle() - truth.angle())) < 0.005);
+    CHECK((match->pose.translation() - room.truth.translation()).norm() < 0.02);
+    CHECK(std::abs(NormalizeAngle(match->pose.angle() - room.truth.angle())) < 0.005);
     CHECK(match->score > closer.options().min_score);
     CHECK(match->covariance.determinant() > 0.0);
   }
@@ -53,24 +50,21 @@ TEST_CASE("loop closure searches as far as the drift of a long path can reach",
           "[slam][loop_closure]") {
   std::mt19937_64 rng(14);
   const RoomCase room(&rng);
-  const MultiResolutionMap& submap = room.submap;
-  const std::vector<Eigen::Vector2d>& points = room.points;
-  const Rigid2& truth = room.truth;
   LoopClosureOptions options;
   options.linear_growth_per_metre = 0.01;
   options.angular_growth_per_metre = 0.001;
   const LoopCloser closer(options, ScanMatcherOptions{});
   // 1.1 m and 8 degrees off: beyond the tight window, within the one grown over 100 m.
-  const Rigid2 initial = Rigid2(1.1, -0.2, 0.0) * truth * Rigid2(0.0, 0.0, 0.14);
+  const Rigid2 initial = Rigid2(1.1, -0.2, 0.0) * room.truth * Rigid2(0.0, 0.0, 0.14);
   CHECK(closer.WindowAfter(0.0).linear < 1.1);
   CHECK(closer.WindowAfter(100.0).linear > 1.3);
   CHECK(closer.WindowAfter(1e6).linear == closer.options().max_linear_window);
-  const std::optional<LoopMatch> near = closer.Match(submap, points, initial, 0.0);
-  CHECK_FALSE((near && (near->pose.translation() - truth.translation()).norm() < 0.05));
-  const std::optional<LoopMatch> far = closer.Match(submap, points, initial, 100.0);
+  const std::optional<LoopMatch> near = closer.Match(room.submap, room.points, initial, 0.0);
+  CHECK_FALSE((near && (near->pose.translation() - room.truth.translation()).norm() < 0.05));
+  const std::optional<LoopMatch> far = closer.Match(room.submap, room.points, initial, 100.0);
   REQUIRE(far.has_value());
-  CHECK((far->pose.translation() - truth.translation()).norm() < 0.02);
-  CHECK(std::abs(NormalizeAngle(far->pose.angle() - truth.angle())) < 0.005);
+  CHECK((far->pose.translation() - room.truth.translation()).norm() < 0.02);
+  CHECK(std::abs(NormalizeAngle(far->pose.angle() - room.truth.angle())) < 0.005);
 }
 
 TEST_CASE("loop closure rejects a scan of another room", "[slam][loop_closure]") {
