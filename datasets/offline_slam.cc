@@ -23,50 +23,14 @@ OccupancyGrid BuildReferenceMap(const std::vector<LogScan>& scans, const slam::S
   return builder.Map();
 }
 
-constexpr double kLinearGrowthPerRatio = 0.01;    // m per m of path
-constexpr double kAngularGrowthPerMetre = 0.001;  // rad per m of path
-
 }  // namespace
-
-slam::SlamOptions SlamOptionsForScanSpacing(double scan_spacing, const slam::SlamOptions& base) {
-  slam::SlamOptions options = base;
-  // The defaults assume a node every map_update_distance (10 Hz scans); sparser scans make
-  // a node each, so the gap and windows that are path lengths scale with the spacing.
-  const double ratio = std::max(1.0, scan_spacing / base.map_update_distance);
-  options.loop_closure.min_node_gap =
-      std::max(1, static_cast<int>(std::lround(base.loop_closure.min_node_gap / ratio)));
-  options.loop_closure.linear_window = base.loop_closure.linear_window * ratio;
-  options.loop_closure.angular_window = base.loop_closure.angular_window * ratio;
-  // Fewer matches per metre gather more drift per metre, and a loop of the sparse logs can
-  // come back metres off: the loop search grows its window with the path since the older
-  // scans, by 1 % per metre per unit of the ratio (3 % on the corrected logs) and by the
-  // front end's rotational drift on them (about 1 mrad per metre).
-  // Growth the options already ask for is kept.
-  slam::LoopClosureOptions& loop = options.loop_closure;
-  if (ratio > 1.0 && loop.linear_growth_per_metre == 0.0 && loop.angular_growth_per_metre == 0.0) {
-    loop.linear_growth_per_metre = kLinearGrowthPerRatio * ratio;
-    loop.angular_growth_per_metre = kAngularGrowthPerMetre;
-  }
-  return options;
-}
-
-double MedianStep(const std::vector<Rigid2>& odometry) {
-  std::vector<double> steps;
-  for (size_t i = 1; i < odometry.size(); ++i) {
-    steps.push_back((odometry[i].translation() - odometry[i - 1].translation()).norm());
-  }
-  return slam::Percentile(steps, 0.5);
-}
 
 OfflineSlamRun RunOfflineSlam(const std::vector<LogScan>& scans, bool has_real_odometry,
                               const OfflineSlamOptions& options) {
   OfflineSlamRun run;
   if (scans.empty()) return run;
   const std::vector<Rigid2> odometry = MakeOdometry(scans, has_real_odometry, options.odometry);
-  const slam::SlamOptions slam_options =
-      options.derive_from_spacing ? SlamOptionsForScanSpacing(MedianStep(odometry), options.slam)
-                                  : options.slam;
-  slam::SlamProcessor slam(slam_options);
+  slam::SlamProcessor slam(options.slam);
   std::vector<std::pair<int, Rigid2>> from_node;  // newest node, pose relative to it
   int first = -1;                                 // the scan that started the map
   for (size_t i = 0; i < scans.size(); ++i) {
@@ -91,7 +55,7 @@ OfflineSlamRun RunOfflineSlam(const std::vector<LogScan>& scans, bool has_real_o
   }
   run.map = slam.Map();
   run.counters = slam.counters();
-  run.reference_map = BuildReferenceMap(scans, slam_options);
+  run.reference_map = BuildReferenceMap(scans, options.slam);
   return run;
 }
 

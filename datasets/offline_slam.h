@@ -15,20 +15,10 @@ namespace mrslam {
 namespace datasets {
 
 struct OfflineSlamOptions {
-  slam::SlamOptions slam;
-  // Adapt `slam` to the log's scan spacing (SlamOptionsForScanSpacing) before the run.
-  bool derive_from_spacing = true;
+  slam::SlamOptions slam;  // its loop search follows the log's scan spacing itself
   DriftingOdometryOptions odometry;
   double wall_tolerance = 0.10;  // m: a SLAM wall cell this near a reference wall agrees
 };
-
-// SlamOptions for logs whose scans are further apart than base.map_update_distance (the
-// corrected logs: 0.7-1 m): every scan becomes a node, so the loop closer's node gap and
-// search windows, meant as path lengths, scale by scan_spacing / map_update_distance
-// (the median odometry step between scans; no change at or below the update distance),
-// and the loop search grows its window with the path (LoopClosureOptions, 3 % per metre on
-// the corrected logs) unless the options already set that growth.
-slam::SlamOptions SlamOptionsForScanSpacing(double scan_spacing, const slam::SlamOptions& base);
 
 // One offline SLAM run over a log's scans, everything per scan in the log's order.
 struct OfflineSlamRun {

@@ -7,6 +7,7 @@ add_library(mrslam_slam
   multi_resolution_map.cc
   pose_graph.cc
   scan_matcher.cc
+  scan_spacing.cc
   scan_line_smoother.cc
   scan_to_scan_matcher.cc
   slam_processor.cc)

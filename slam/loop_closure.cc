@@ -37,7 +37,23 @@ void ScoreOnFinestLevel(const MultiResolutionMap& submap,
   match->score = inside > 0 ? sum / inside : 0.0;
 }
 
+constexpr double kLinearGrowthPerRatio = 0.01;    // m per m of path
+constexpr double kAngularGrowthPerMetre = 0.001;  // rad per m of path
+
 }  // namespace
+
+LoopClosureOptions LoopClosureForScanSpacing(const LoopClosureOptions& base, double ratio) {
+  if (!(ratio > 1.0)) return base;
+  LoopClosureOptions options = base;
+  options.min_node_gap = std::max(1, static_cast<int>(std::lround(base.min_node_gap / ratio)));
+  options.linear_window = base.linear_window * ratio;
+  options.angular_window = base.angular_window * ratio;
+  if (base.linear_growth_per_metre == 0.0 && base.angular_growth_per_metre == 0.0) {
+    options.linear_growth_per_metre = kLinearGrowthPerRatio * ratio;
+    options.angular_growth_per_metre = kAngularGrowthPerMetre;
+  }
+  return options;
+}
 
 LoopCloser::LoopCloser(const LoopClosureOptions& options, const ScanMatcherOptions& matcher_options)
     : options_(options), refiner_(matcher_options) {

@@ -39,8 +39,8 @@ struct LoopClosureOptions {
   // caps: a long loop is searched as far as its drift can have carried the robot. Off by
   // default: with a node every map_update_distance the drift between closures stays within
   // the tight window, and a wider search only adds look-alikes (an exploration of the
-  // Intel lab's plan merged a robot 0.9 m off after one). The sparse real logs turn it on
-  // (datasets::SlamOptionsForScanSpacing), where ACES's 150 m loop drifted 4.8 m.
+  // Intel lab's plan merged a robot 0.9 m off after one). Sparse scans turn it on
+  // (LoopClosureForScanSpacing), where ACES's 150 m loop drifted 4.8 m.
   double linear_growth_per_metre = 0.0;   // m per m of path
   double angular_growth_per_metre = 0.0;  // rad per m of path
   double max_linear_window = 8.0;         // m
@@ -64,6 +64,16 @@ struct LoopClosureOptions {
   // scaled by this (below 1: less trusted than its Hessian claims).
   double information_scale = 0.5;
 };
+
+// The options for scans `ratio` times further apart than one node per map_update_distance
+// (ScanSpacing::RatioTo): each scan is then a node, so the candidates' gap, a path length in
+// nodes, shrinks by the ratio, and the windows, the drift between two nodes, grow by it.
+// Fewer matches per metre gather more drift per metre, and a loop of the sparse logs can come
+// back metres off, so the search also grows with the path, by 1 % per metre per unit of the
+// ratio (3 % on the corrected logs) and by the front end's rotational drift on them (about
+// 1 mrad per metre), unless `base` asks for a growth of its own. A ratio of 1 or less gives
+// `base` unchanged.
+LoopClosureOptions LoopClosureForScanSpacing(const LoopClosureOptions& base, double ratio);
 
 struct LoopMatch {
   Rigid2 pose;  // of the scan, in the submap's frame

@@ -22,7 +22,7 @@ using Field = CheckpointField;
 
 constexpr char kMagic[] = "MRSLAMSC";
 constexpr char kWhat[] = "SLAM checkpoint";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: the front end's scan_steps
 // A node with more returns than this is not a laser scan but a corrupt count.
 constexpr uint32_t kMaxBeamsPerNode = 1 << 16;
 
@@ -156,6 +156,7 @@ json FrontEndJson(const SlamState& s) {
           {"translation_scale_sums", MatrixJson(s.translation_scale_sums)},
           {"rotation_scale_sums", MatrixJson(s.rotation_scale_sums)},
           {"odometry", odometry},
+          {"scan_steps", s.scan_steps},
           {"pose", EstimateJson(s.pose)},
           {"published", EstimateJson(s.published)},
           {"started", s.started},
@@ -175,6 +176,8 @@ void ReadFrontEnd(const Field& f, SlamState* s) {
     const Eigen::Vector4d r = ReadMatrix<Eigen::Vector4d>(odometry[i]);
     s->odometry.push_back({r[0], Rigid2(r[1], r[2], r[3])});
   }
+  const Field steps = f["scan_steps"];
+  for (size_t i = 0; i < steps.ArraySize(); ++i) s->scan_steps.push_back(steps[i].Number());
   s->pose = ReadEstimate(f["pose"]);
   s->published = ReadEstimate(f["published"]);
   s->started = f["started"].Boolean();

@@ -190,6 +190,7 @@ void ReadBackEnd(Section* s, SlamOptions* o) {
   s->OptionalNonNegative("rebuild_urgent_angle", &o->rebuild_urgent_angle, "rad");
   s->OptionalCount("optimization_window_nodes", &o->optimization_window_nodes, 0);
   s->OptionalCount("full_optimization_interval", &o->full_optimization_interval, 1);
+  s->OptionalSwitch("adapt_to_scan_spacing", &o->adapt_to_scan_spacing);
 }
 
 // A shorthand and the full key it stands for set the same option: one of them only.

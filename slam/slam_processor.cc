@@ -361,8 +361,18 @@ int SlamProcessor::AddLocalConstraints(int node) {
   return oldest;
 }
 
+void SlamProcessor::AdaptLoopCloserToScanSpacing() {
+  if (!options_.adapt_to_scan_spacing) return;
+  const double ratio = scan_spacing_.RatioTo(options_.map_update_distance);
+  if (ratio == loop_spacing_ratio_) return;
+  loop_closer_ =
+      LoopCloser(LoopClosureForScanSpacing(options_.loop_closure, ratio), options_.matcher);
+  loop_spacing_ratio_ = ratio;
+}
+
 bool SlamProcessor::TryLoopClosure(int node) {
-  const LoopClosureOptions& o = options_.loop_closure;
+  AdaptLoopCloserToScanSpacing();
+  const LoopClosureOptions& o = loop_closer_.options();
   const int newest_candidate = node - o.min_node_gap;
   if (newest_candidate < 0) return false;
   // Metres of travel from each older node to this one, through the nodes between.
@@ -396,7 +406,7 @@ bool SlamProcessor::TryLoopClosure(int node) {
 
 int SlamProcessor::ClosestLoopCandidate(int node, const std::vector<double>& path,
                                         double* distance_out) const {
-  const LoopClosureOptions& o = options_.loop_closure;
+  const LoopClosureOptions& o = loop_closer_.options();
   const Eigen::Vector2d at = graph_.pose(node).translation();
   const double base_window = loop_closer_.WindowAfter(0.0).linear;
   int closest = -1;
@@ -483,7 +493,10 @@ ScanOutcome SlamProcessor::ProcessScan(const LaserScan& scan) {
   if (!have_odometry) ++counters_.without_odometry;
   // Prediction: the last pose moved by the odometry delta since the last scan.
   Rigid2 delta;
-  if (have_odometry && have_last_odometry_) delta = last_odometry_.inverse() * odometry;
+  if (have_odometry && have_last_odometry_) {
+    delta = last_odometry_.inverse() * odometry;
+    scan_spacing_.Add(delta.translation().norm());
+  }
   const Rigid2 raw_delta = delta;
   if (options_.calibrate_odometry) {
     delta = Rigid2(translation_scale_.value() * delta.translation(),
@@ -558,6 +571,7 @@ SlamState SlamProcessor::State() const {
   state.rotation_scale_sums = {rotation_scale_.matched_times_odometry,
                                rotation_scale_.odometry_squared};
   state.odometry.assign(odometry_.begin(), odometry_.end());
+  state.scan_steps = scan_spacing_.steps();
   state.pose = pose_;
   state.published = published_;
   state.started = started_;
@@ -624,6 +638,7 @@ void SlamProcessor::Restore(const SlamState& state) {
   rotation_scale_.matched_times_odometry = state.rotation_scale_sums.x();
   rotation_scale_.odometry_squared = state.rotation_scale_sums.y();
   odometry_.assign(state.odometry.begin(), state.odometry.end());
+  scan_spacing_.Restore(state.scan_steps);
   pose_ = state.pose;
   published_ = state.published;
   started_ = state.started;

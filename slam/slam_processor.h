@@ -15,6 +15,7 @@
 #include "slam/pose_graph.h"
 #include "slam/scan_line_smoother.h"
 #include "slam/scan_matcher.h"
+#include "slam/scan_spacing.h"
 #include "slam/scan_to_scan_matcher.h"
 #include "slam/sensor_data.h"
 #include "slam/slam_state.h"
@@ -115,7 +116,12 @@ struct SlamOptions {
   // After an optimisation that moves a node by more than rebuild_min_translation or
   // rebuild_min_angle, the map is rebuilt from every node at its optimised pose and the
   // current pose follows the newest node's correction. Node 0 stays the map origin.
-  LoopClosureOptions loop_closure;           // its `enabled` turns the pose graph off
+  LoopClosureOptions loop_closure;  // its `enabled` turns the pose graph off
+  // The loop search follows the scans' spacing (ScanSpacing, LoopClosureForScanSpacing):
+  // where the odometry's median step between scans exceeds map_update_distance (a sparse
+  // log), the candidates' node gap shrinks and the windows grow. A 10 Hz laser never gets
+  // there, so the simulator's runs see loop_closure as it is.
+  bool adapt_to_scan_spacing = true;
   LocalConstraintOptions local_constraints;  // constraints to nearby older nodes
   // Wall landmarks from the line smoother's pieces (needs line_smoother.enabled and
   // loop_closure.enabled, which holds the pose graph).
@@ -215,6 +221,8 @@ class SlamProcessor {
   bool ObserveLines(int node, int* oldest_observer = nullptr);
   // Returns true when a closure was added.
   bool TryLoopClosure(int node);
+  // Rebuilds loop_closer_ for the scans' current spacing, when that changed.
+  void AdaptLoopCloserToScanSpacing();
   // The older node (at least min_node_gap back) nearest to `node` within the loop search
   // radius grown with its path (path[i]: travel from node i), or -1; sets its distance.
   int ClosestLoopCandidate(int node, const std::vector<double>& path, double* distance) const;
@@ -247,7 +255,10 @@ class SlamProcessor {
   SlamOptions options_;
   MultiResolutionMap map_;
   ScanMatcher matcher_;
+  // With options_.loop_closure adapted to the spacing ratio it was last built for.
   LoopCloser loop_closer_;
+  double loop_spacing_ratio_ = 1.0;
+  ScanSpacing scan_spacing_;
   PoseGraph graph_;
   std::vector<NodeScan> node_scans_;
   ScanToScanMatcher scan_to_scan_;

@@ -64,6 +64,7 @@ struct SlamState {
   Eigen::Vector2d translation_scale_sums = Eigen::Vector2d::Zero();
   Eigen::Vector2d rotation_scale_sums = Eigen::Vector2d::Zero();
   std::vector<OdometryReading> odometry;  // the buffered readings
+  std::vector<double> scan_steps;         // ScanSpacing's, oldest first
   PoseEstimate pose;                      // the front end's
   PoseEstimate published;
   bool started = false;

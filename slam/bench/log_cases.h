@@ -18,7 +18,7 @@ struct LogCaseOptions {
   std::vector<std::string> only;  // log names to run (file names up to the first '.'); all if empty
   std::vector<uint64_t> seeds = {1};
   bool print = true;  // one table row per run on stdout
-  SlamOptions slam;   // before SlamOptionsForScanSpacing adapts them to each log
+  SlamOptions slam;   // the loop search adapts itself to each log's scan spacing
 };
 
 // Runs the cases; returns one JSON object per run (OfflineFiguresJson plus name and seed).

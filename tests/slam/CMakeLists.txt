@@ -12,6 +12,7 @@ mrslam_add_catch_test(slam_tests slam
     multi_resolution_map_test.cc
     pose_graph_test.cc
     scan_matcher_test.cc
+    scan_spacing_test.cc
     scan_line_smoother_test.cc
     scan_to_scan_matcher_test.cc
     slam_processor_test.cc

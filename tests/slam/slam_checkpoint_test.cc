@@ -84,6 +84,7 @@ void CheckSameProcessor(const SlamProcessor& a, const SlamProcessor& b) {
   }
   CHECK(a.pose_graph().num_lines() == b.pose_graph().num_lines());
   CHECK(a.odometry_scale() == b.odometry_scale());
+  CHECK(a.State().scan_steps == b.State().scan_steps);
   CHECK(a.Map().geometry.origin == b.Map().geometry.origin);
   CHECK(a.Map().cells == b.Map().cells);
 }
@@ -266,9 +267,9 @@ TEST_CASE("a damaged SLAM checkpoint is refused naming the file, and the SLAM st
     doc["graph"]["constraints"][0]["from"] = "first";
     CHECK_THROWS_WITH(DecodeSlamHeader(EncodeCheckpoint("MRSLAMSC", doc), "h.ckpt"),
                       "h.ckpt: checkpoint field 'graph.constraints[0].from': expected an integer");
-    doc["version"] = 2;
+    doc["version"] = 3;
     CHECK_THROWS_WITH(DecodeSlamHeader(EncodeCheckpoint("MRSLAMSC", doc), "h.ckpt"),
-                      Catch::Contains("'version': version 2, this build reads version 1"));
+                      Catch::Contains("'version': version 3, this build reads version 2"));
   }
 }
 

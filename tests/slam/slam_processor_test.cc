@@ -32,7 +32,7 @@ struct RunResult {
 // node_truth, when given, collects the true pose of each pose-graph node.
 RunResult Run(const SegmentWorld& world, const std::vector<Rigid2>& truth, SlamProcessor* slam,
               double slip = 0.05, uint64_t seed = 1, std::vector<Rigid2>* node_truth = nullptr,
-              double range_noise = 0.01) {
+              double range_noise = 0.01, int odometry_per_scan = kOdometryPerScan) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> unit(0.0, 1.0);
   Rigid2 odometry = truth.front();
@@ -54,7 +54,7 @@ RunResult Run(const SegmentWorld& world, const std::vector<Rigid2>& truth, SlamP
       odometry = odometry * noisy;
     }
     slam->AddOdometry({time, odometry});
-    if (i % kOdometryPerScan != 0) continue;
+    if (i % odometry_per_scan != 0) continue;
     const int64_t nodes_before = slam->counters().nodes;
     slam->AddScan(world.Scan(truth[i], time, range_noise, &rng));
     if (node_truth && slam->counters().nodes > nodes_before) node_truth->push_back(truth[i]);
@@ -275,6 +275,29 @@ TEST_CASE("loop closure on a second lap: closures, a rebuilt map that matches th
   CHECK(without.counters().nodes == 0);
   CHECK(without.counters().loop_searches == 0);
   CHECK(without.pose_graph().num_nodes() == 0);
+}
+
+TEST_CASE("scans far apart: the loop search scales its node gap and windows to their spacing",
+          "[slam][processor][loop_closure]") {
+  const SegmentWorld world = testing::MakeTwoRooms();
+  // A scan every 1.8 s at 0.5 m/s: 0.9 m apart, as in the corrected real logs, so that each
+  // scan is a node and the two laps make fewer nodes than the default gap of 60.
+  constexpr int kSparse = 90;
+  SlamProcessor adapted{SlamOptions()};
+  const RunResult result = Run(world, TwoLaps(), &adapted, 0.05, 1, nullptr, 0.01, kSparse);
+  INFO("max error " << result.max_error << " m; " << adapted.counters().nodes << " nodes, "
+                    << adapted.counters().loop_closures << " closures of "
+                    << adapted.counters().loop_searches << " searches");
+  REQUIRE(adapted.counters().nodes < SlamOptions().loop_closure.min_node_gap);
+  CHECK(adapted.counters().loop_closures > 0);
+  CHECK(result.max_error < 0.1);
+
+  SlamOptions fixed;
+  fixed.adapt_to_scan_spacing = false;
+  SlamProcessor unadapted(fixed);
+  Run(world, TwoLaps(), &unadapted, 0.05, 1, nullptr, 0.01, kSparse);
+  CHECK(unadapted.counters().nodes == adapted.counters().nodes);
+  CHECK(unadapted.counters().loop_searches == 0);
 }
 
 TEST_CASE("local constraints tie each node to older scans near it, close to the truth",
