@@ -444,6 +444,8 @@ RunMonitor::Config MonitorConfig(const RunPlan& plan) {
   config.robot_radius_m = plan.scenario.robot.radius;
   config.floor_plan = &plan.scenario.floor_plan;
   config.unknown_is_wall = plan.scenario.sim.unknown_is_wall;
+  // No simulator drives into a log run's unknown cells: only what the logs saw is reachable.
+  config.unknown_is_unseen = plan.scenario.log_robots();
   return config;
 }
 

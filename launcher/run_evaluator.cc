@@ -50,7 +50,9 @@ std::vector<Eigen::Vector2d> DiscReachableCells(const OccupancyGrid& floor_plan,
                                                 const RunEvaluatorOptions& options) {
   OccupancyGrid as_simulated = floor_plan;
   for (int8_t& v : as_simulated.cells) {
-    if (v < 0) v = options.unknown_is_wall ? kCellOccupied : kCellFree;
+    if (v < 0) {
+      v = options.unknown_is_wall || options.unknown_is_unseen ? kCellOccupied : kCellFree;
+    }
   }
   const std::vector<uint8_t> reachable =
       nav::ReachableFreeArea(as_simulated, options.robot_radius_m, starts, options.reachable_rim_m);

@@ -16,6 +16,9 @@ struct PlacedGrid {
 
 struct RunEvaluatorOptions {
   bool unknown_is_wall = true;  // as the simulator treats the floor plan
+  // A log run's floor plan is what the logs saw (the reference map): its unknown cells are no
+  // walls, and no one could go there or know them either, so the reachable area stays out.
+  bool unknown_is_unseen = false;
   double robot_radius_m = 0.177;
   // As mrslam-bench-explore's reachable_rim_m: how far past where the disc can go the
   // laser's view still counts.

@@ -97,6 +97,7 @@ RunMonitor::RunMonitor(const Config& config) : config_(config), robots_(config.r
     for (const auto& s : config.starts) starts.push_back(s.translation());
     RunEvaluatorOptions evaluator_options;
     evaluator_options.unknown_is_wall = config.unknown_is_wall;
+    evaluator_options.unknown_is_unseen = config.unknown_is_unseen;
     evaluator_options.robot_radius_m = config.robot_radius_m;
     evaluator_ = std::make_unique<RunEvaluator>(*config.floor_plan, starts, evaluator_options);
   }

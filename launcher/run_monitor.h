@@ -36,6 +36,7 @@ class RunMonitor {
     std::vector<Rigid2> starts;  // true start poses: each robot's map frame in the world
     const OccupancyGrid* floor_plan = nullptr;  // for coverage and reconstruction error
     bool unknown_is_wall = true;
+    bool unknown_is_unseen = false;  // RunEvaluatorOptions': log robots' runs
     double robot_radius_m = 0.177;   // the robots', for the reachable area
     double coverage_period_s = 1.0;  // sim seconds between coverage samples
     // A robot placed in the global map farther than this from its true pose, beyond the SLAM

@@ -56,6 +56,32 @@ TEST_CASE(
   CHECK(evaluator.ConnectedFreeCoverage({{&plan, Rigid2()}}) == Approx(1.0));
 }
 
+TEST_CASE("evaluator: a reference map's unknown cells are neither walls nor area to know") {
+  // A log run's reference map: the room's right third, up to the closet's wall, was never
+  // seen.
+  OccupancyGrid seen = Room();
+  for (int y = 1; y < 59; ++y) {
+    for (int x = 40; x < 60; ++x) seen.at(x, y) = kCellUnknown;
+  }
+  RunEvaluatorOptions simulated;
+  simulated.unknown_is_wall = false;  // the simulator would drive through them
+  RunEvaluatorOptions reference = simulated;
+  reference.unknown_is_unseen = true;
+  const RunEvaluator as_free(seen, {Eigen::Vector2d(1.0, 1.0)}, simulated);
+  const RunEvaluator as_unseen(seen, {Eigen::Vector2d(1.0, 1.0)}, reference);
+  CHECK(as_free.reachable_cells() == 59 * 58);  // the whole room, up to the closet
+  CHECK(as_unseen.reachable_cells() <= 39 * 58);
+  // The map of the seen part knows all of the reachable area.
+  CHECK(as_unseen.Coverage({{&seen, Rigid2()}}) == Approx(1.0));
+  CHECK(as_free.Coverage({{&seen, Rigid2()}}) < 0.7);
+  // The unseen cells stay no walls for the reconstruction error: a wall drawn among them is
+  // as far from the nearest true wall (the closet's, x = 60) either way.
+  OccupancyGrid drawn(seen.geometry, kCellUnknown);
+  drawn.at(50, 30) = kCellOccupied;
+  const double error = as_unseen.ReconstructionError({{&drawn, Rigid2()}});
+  CHECK(error == Approx(as_free.ReconstructionError({{&drawn, Rigid2()}})));
+}
+
 TEST_CASE("evaluator: a map's overlap with the others is the reachable area both know") {
   const OccupancyGrid room = Room();
   RunEvaluator evaluator(room, {Eigen::Vector2d(1.0, 1.0)});
