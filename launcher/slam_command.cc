@@ -1,5 +1,7 @@
 #include "launcher/slam_command.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -9,6 +11,7 @@
 #include "datasets/offline_figures_json.h"
 #include "datasets/offline_outputs.h"
 #include "datasets/offline_slam.h"
+#include "slam/app/slam_config.h"
 
 namespace mrslam::launcher {
 namespace {
@@ -20,6 +23,25 @@ void PrintSummary(const datasets::OfflineSlamFigures& f) {
       f.scans, f.ate.rmse, f.rpe_1m.translation, f.rpe_1m.rotation, f.rpe_10m.translation,
       f.rpe_10m_percent, f.rpe_10m.rotation, 100.0 * f.wall_agreement,
       100.0 * f.wall_agreement_aligned, f.ms_median, f.ms_p95);
+}
+
+// The `slam:` section of a YAML file, read as mrslam-slam reads a scenario's, so that a
+// scenario that runs log robots gives `mrslam slam` the same SLAM. Throws InputError naming
+// the file (and the key).
+slam::SlamOptions ReadSlamOptionsFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path + ": cannot read the SLAM options file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": invalid YAML: " + e.what());
+  }
+  if (!root.IsMap() || !root["slam"] || !root["slam"].IsMap()) {
+    throw InputError(path + ": expected a 'slam:' mapping at the top level");
+  }
+  Section section(path, "slam", root["slam"]);
+  return slam::ReadSlamProcessOptions(section).slam;
 }
 
 }  // namespace
@@ -35,6 +57,9 @@ void AddSlamOptions(CLI::App* command, SlamArgs* args) {
       ->delimiter(',')
       ->expected(3)
       ->check(CLI::NonNegativeNumber);
+  command->add_option("--slam-options", args->slam_options_path,
+                      "YAML file whose 'slam:' section sets the SLAM's options (a scenario's will "
+                      "do); other keys are ignored");
   command->add_option("--out", args->out_dir,
                       "write map.pgm/yaml, trajectory.tum, reference.tum, final.png here");
   command->add_flag("--json", args->json, "print the figures as JSON");
@@ -43,7 +68,9 @@ void AddSlamOptions(CLI::App* command, SlamArgs* args) {
 int RunSlamCommand(const SlamArgs& args) {
   datasets::CarmenLog log;
   std::vector<datasets::LogScan> scans;
+  datasets::OfflineSlamOptions options;
   try {
+    if (!args.slam_options_path.empty()) options.slam = ReadSlamOptionsFile(args.slam_options_path);
     log = datasets::ReadCarmenLog(args.log_path);
     scans = datasets::SelectStretch(log, args.from, args.to);
   } catch (const InputError& e) {
@@ -54,7 +81,6 @@ int RunSlamCommand(const SlamArgs& args) {
     std::cerr << "mrslam slam: " << args.log_path << ": no scans between --from and --to\n";
     return kExitBadInput;
   }
-  datasets::OfflineSlamOptions options;
   options.odometry.seed = args.seed;
   options.odometry.noise.error_x = args.odometry_noise[0];
   options.odometry.noise.error_y = args.odometry_noise[1];

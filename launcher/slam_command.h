@@ -15,6 +15,7 @@ struct SlamArgs {
   uint64_t seed = 1;
   std::vector<double> odometry_noise = {0.03, 0.03, 0.05};  // x, y, theta fractions
   std::string out_dir;                                      // empty: write nothing
+  std::string slam_options_path;  // a YAML file's `slam:` section; empty: the defaults
   bool json = false;
 };
 

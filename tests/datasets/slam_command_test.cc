@@ -121,6 +121,38 @@ TEST_CASE("mrslam slam writes the map, both trajectories and the image, and prin
   fs::remove_all(dir);
 }
 
+TEST_CASE("mrslam slam reads the SLAM's options from a file's slam: section, refusing typos") {
+  const fs::path dir = TempDir("options");
+  const fs::path log = dir / "room.log";
+  std::ofstream(log) << RoomLog(8);
+  const fs::path coarse = dir / "coarse.yaml";
+  std::ofstream(coarse) << "name: a scenario's other keys are ignored\n"
+                        << "slam: {map_period: 2, map: {resolution: 0.1}}\n";
+  const Outcome run =
+      Run(log.string() + " --slam-options " + coarse.string() + " --out " + (dir / "out").string());
+  INFO(run.output);
+  REQUIRE(run.exit_code == 0);
+  std::ifstream map_yaml(dir / "out" / "map.yaml");
+  const std::string yaml((std::istreambuf_iterator<char>(map_yaml)),
+                         std::istreambuf_iterator<char>());
+  CHECK(yaml.find("resolution: 0.1") != std::string::npos);  // not the default 0.05
+
+  const fs::path typo = dir / "typo.yaml";
+  std::ofstream(typo) << "slam: {map: {resolutoin: 0.1}}\n";
+  const Outcome refused = Run(log.string() + " --slam-options " + typo.string());
+  CHECK(refused.exit_code == 2);
+  CHECK(refused.output.find(typo.string() + ": key 'slam.map.resolutoin'") != std::string::npos);
+  const fs::path none = dir / "none.yaml";
+  std::ofstream(none) << "name: no slam section\n";
+  const Outcome without = Run(log.string() + " --slam-options " + none.string());
+  CHECK(without.exit_code == 2);
+  CHECK(without.output.find(none.string() + ": expected a 'slam:' mapping") != std::string::npos);
+  const Outcome missing = Run(log.string() + " --slam-options " + (dir / "gone.yaml").string());
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.output.find("gone.yaml: cannot read") != std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("mrslam slam fails, naming the path, when an output cannot be written") {
   const fs::path dir = TempDir("unwritable");
   const fs::path log = dir / "room.log";
