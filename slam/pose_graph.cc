@@ -145,16 +145,37 @@ void AddConstraintTerms(const std::vector<PoseConstraint>& constraints,
   }
 }
 
-// Adds the Cauchy-robust terms of the problem's line observations.
+// The Cauchy weight of each of the problem's line observations (in its order) at `poses` and
+// `lines`.
+std::vector<double> LineObservationWeights(const std::vector<LineObservation>& observations,
+                                           const std::vector<Rigid2>& poses,
+                                           const std::vector<GraphLine>& lines,
+                                           const OptimizationProblem& problem,
+                                           double robust_scale) {
+  std::vector<double> weights;
+  weights.reserve(problem.observations.size());
+  for (const int k : problem.observations) {
+    const LineObservation& o = observations[k];
+    const Eigen::Vector2d e = LineariseLine(poses[o.node], lines[o.line], o).error;
+    weights.push_back(CauchyWeight(std::max(0.0, e.dot(o.information * e)), robust_scale));
+  }
+  return weights;
+}
+
+// Adds the Cauchy-robust terms of the problem's line observations, weighed by
+// `held_weights` (per observation of the problem) or, without them, at the current estimate.
 void AddLineObservationTerms(const std::vector<LineObservation>& observations,
                              const std::vector<Rigid2>& poses, const std::vector<GraphLine>& lines,
                              const OptimizationProblem& problem, double robust_scale,
-                             Eigen::VectorXd* gradient, Eigen::SparseMatrix<double>* hessian) {
-  for (const int k : problem.observations) {
-    const LineObservation& o = observations[k];
+                             const std::vector<double>* held_weights, Eigen::VectorXd* gradient,
+                             Eigen::SparseMatrix<double>* hessian) {
+  for (size_t n = 0; n < problem.observations.size(); ++n) {
+    const LineObservation& o = observations[problem.observations[n]];
     const LineLinearisation l = LineariseLine(poses[o.node], lines[o.line], o);
     const double weight =
-        CauchyWeight(std::max(0.0, l.error.dot(o.information * l.error)), robust_scale);
+        held_weights
+            ? (*held_weights)[n]
+            : CauchyWeight(std::max(0.0, l.error.dot(o.information * l.error)), robust_scale);
     const Eigen::Matrix2d information = weight * o.information;
     const int pose_index = NodeVariable(problem, o.node);
     const int line_index = problem.line_variables[o.line];
@@ -297,12 +318,19 @@ PoseGraphSummary PoseGraph::Optimize(int first_free_node) {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   Eigen::SparseMatrix<double>& hessian = hessian_;
   HessianPattern(constraints_, line_observations_, problem, &hessian_entries_, &hessian);
+  std::vector<double> held_line_weights;
+  if (!options_.line_weights_per_iteration) {
+    held_line_weights =
+        LineObservationWeights(line_observations_, poses_, lines_, problem, options_.robust_scale);
+  }
+  const std::vector<double>* line_weights =
+      options_.line_weights_per_iteration ? nullptr : &held_line_weights;
   for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
     std::fill_n(hessian.valuePtr(), hessian.nonZeros(), 0.0);
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(size);
     AddConstraintTerms(constraints_, poses_, problem, options_.robust_scale, &gradient, &hessian);
     AddLineObservationTerms(line_observations_, poses_, lines_, problem, options_.robust_scale,
-                            &gradient, &hessian);
+                            line_weights, &gradient, &hessian);
     // A tiny damping keeps a node that no constraint reaches solvable.
     for (int i = 0; i < size; ++i) hessian.coeffRef(i, i) += 1e-9;
     if (iteration == 0) solver.analyzePattern(hessian);

@@ -148,6 +148,7 @@ void ReadPoseGraph(Section s, PoseGraphOptions* o) {
   s.OptionalNonNegative("min_translation_step", &o->min_translation_step, "m");
   s.OptionalNonNegative("min_angle_step", &o->min_angle_step, "rad");
   s.OptionalPositive("robust_scale", &o->robust_scale, "");
+  s.OptionalSwitch("line_weights_per_iteration", &o->line_weights_per_iteration);
   s.RejectUnknownKeys();
 }
 

@@ -253,6 +253,56 @@ TEST_CASE("line observations pin down the poses of nodes that see the same walls
                   std::invalid_argument);
 }
 
+// The circle's chain, seeing the four walls of a room round it with noisy observations (and
+// one that is 0.3 m off), the walls starting a little away from the truth.
+PoseGraph CircleInARoom(const std::vector<Rigid2>& truth, const PoseGraphOptions& options) {
+  PoseGraph chain = NoisyChain(truth, 11);
+  PoseGraph graph(options);
+  for (const Rigid2& pose : chain.poses()) graph.AddNode(pose);
+  for (const PoseConstraint& c : chain.constraints()) graph.AddConstraint(c);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.005);
+  const double walls[4][2] = {{0.0, 4.0}, {M_PI / 2.0, 7.0}, {M_PI, 4.0}, {-M_PI / 2.0, 1.0}};
+  for (const auto& wall : walls) {
+    const int line = graph.AddLine({wall[0] + 0.01, wall[1] + 0.05});
+    for (int node = 0; node < static_cast<int>(truth.size()); ++node) {
+      LineObservation o = Observation(node, line, truth[node], wall[0], wall[1]);
+      const double phi_noise = noise(rng);
+      const double c_noise = noise(rng);
+      o.phi += phi_noise;
+      o.c += c_noise + (node == 7 && line == 1 ? 0.3 : 0.0);
+      graph.AddLineObservation(o);
+    }
+  }
+  return graph;
+}
+
+TEST_CASE("pose graph: line weights held per call converge in fewer iterations, to the same poses",
+          "[slam][pose_graph]") {
+  const std::vector<Rigid2> truth = Circle();
+  PoseGraphOptions per_iteration;
+  per_iteration.line_weights_per_iteration = true;
+  per_iteration.max_iterations = 50;
+  PoseGraphOptions held = per_iteration;
+  held.line_weights_per_iteration = false;
+  PoseGraph reweighed = CircleInARoom(truth, per_iteration);
+  PoseGraph calls = CircleInARoom(truth, held);
+  const int reweighed_iterations = reweighed.Optimize().iterations;
+  const int first_call_iterations = calls.Optimize().iterations;
+  INFO(reweighed_iterations << " iterations reweighing, " << first_call_iterations
+                            << " with weights held");
+  CHECK(first_call_iterations < reweighed_iterations);
+  // Each call weighs again from where the last ended: the calls end where reweighing does.
+  for (int call = 0; call < 20; ++call) calls.Optimize();
+  for (int node = 0; node < reweighed.num_nodes(); ++node) {
+    const Rigid2 difference = reweighed.pose(node).inverse() * calls.pose(node);
+    CHECK(difference.translation().norm() < 1e-4);
+    CHECK(std::abs(difference.angle()) < 1e-4);
+  }
+  // The observation 0.3 m off is weighed down either way.
+  CHECK(MaxError(calls, truth) < 0.05);
+}
+
 }  // namespace
 }  // namespace slam
 }  // namespace mrslam

@@ -38,11 +38,12 @@ TEST_CASE("slam options: nested structs are nested mappings") {
   const SlamOptions o = Read(
       "{map: {num_levels: 4, log_odds: {hit_probability: 0.8}}, matcher: {finest_iterations: 7},"
       " loop_closure: {min_node_gap: 30, search_radius: 3.5, linear_growth_per_metre: 0.02},"
-      " pose_graph: {robust_scale: 3},"
+      " pose_graph: {robust_scale: 3, line_weights_per_iteration: true},"
       " local_constraints: {max_per_node: 2, matcher: {min_overlap: 0.5}},"
       " line_landmarks: {min_points: 20}, line_smoother: {end_guard: 3},"
       " max_insert_range: 8, rebuild_min_node_interval: 4, calibrate_odometry: false,"
-      " optimization_window_nodes: 0, full_optimization_interval: 7}");
+      " optimization_window_nodes: 0, full_optimization_interval: 7,"
+      " adapt_to_scan_spacing: false}");
   CHECK(o.map.num_levels == 4);
   CHECK(o.map.log_odds.hit_probability == 0.8);
   CHECK(o.matcher.finest_iterations == 7);
@@ -51,6 +52,7 @@ TEST_CASE("slam options: nested structs are nested mappings") {
   CHECK(o.loop_closure.search_radius == 3.5);
   CHECK(o.loop_closure.linear_growth_per_metre == 0.02);
   CHECK(o.pose_graph.robust_scale == 3.0);
+  CHECK(o.pose_graph.line_weights_per_iteration);
   CHECK(o.local_constraints.max_per_node == 2);
   CHECK(o.local_constraints.matcher.min_overlap == 0.5);
   CHECK(o.line_landmarks.min_points == 20);
@@ -60,6 +62,7 @@ TEST_CASE("slam options: nested structs are nested mappings") {
   CHECK_FALSE(o.calibrate_odometry);
   CHECK(o.optimization_window_nodes == 0);
   CHECK(o.full_optimization_interval == 7);
+  CHECK_FALSE(o.adapt_to_scan_spacing);
 }
 
 TEST_CASE("slam options: the first format's shorthands still work") {
