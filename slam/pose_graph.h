@@ -23,14 +23,14 @@ struct PoseGraphOptions {
   // beyond the scale) was tried first: it let a closure 1.5 m off bend a loose chain as
   // much as a trusted one would (tests/slam/pose_graph_test.cc).
   double robust_scale = 2.0;
-  // Off: a line observation's Cauchy weight is evaluated once per Optimize(), at the estimate
-  // it starts from, and held through its iterations; the next call weighs again from where
-  // this one ended (reweighting across calls). A wall is seen by hundreds of nodes, and
-  // weights that shifted at every step made Gauss-Newton converge linearly: 8 iterations per
-  // call on the Intel log, 2.5 without the robust loss. Pose constraints are weighed at every
-  // iteration either way: a closure that starts far from agreeing must pull within one call
-  // (held too, the simulated intel_lab's ATE rose by half; docs/decisions.md).
-  bool line_weights_per_iteration = false;
+  // Each line observation's Cauchy weight is re-evaluated at every iteration. Off, it is
+  // evaluated once per Optimize(), at the estimate the call starts from, and held (the next
+  // call weighs again from where this one ended): re-evaluated weights make Gauss-Newton
+  // converge linearly, 8 iterations per call on the Intel log against about 3 held, with the
+  // logs' accuracy unchanged, but the simulated intel_lab's ATE rose from 5.3 to 6.8 cm
+  // (docs/decisions.md), so it stays on. Pose constraints are re-weighed at every iteration
+  // either way.
+  bool line_weights_per_iteration = true;
 };
 
 // A relative-pose measurement: pose(from)^-1 * pose(to) == relative, with its information

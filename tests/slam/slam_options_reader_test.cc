@@ -38,7 +38,7 @@ TEST_CASE("slam options: nested structs are nested mappings") {
   const SlamOptions o = Read(
       "{map: {num_levels: 4, log_odds: {hit_probability: 0.8}}, matcher: {finest_iterations: 7},"
       " loop_closure: {min_node_gap: 30, search_radius: 3.5, linear_growth_per_metre: 0.02},"
-      " pose_graph: {robust_scale: 3, line_weights_per_iteration: true},"
+      " pose_graph: {robust_scale: 3, line_weights_per_iteration: false},"
       " local_constraints: {max_per_node: 2, matcher: {min_overlap: 0.5}},"
       " line_landmarks: {min_points: 20}, line_smoother: {end_guard: 3},"
       " max_insert_range: 8, rebuild_min_node_interval: 4, calibrate_odometry: false,"
@@ -52,7 +52,7 @@ TEST_CASE("slam options: nested structs are nested mappings") {
   CHECK(o.loop_closure.search_radius == 3.5);
   CHECK(o.loop_closure.linear_growth_per_metre == 0.02);
   CHECK(o.pose_graph.robust_scale == 3.0);
-  CHECK(o.pose_graph.line_weights_per_iteration);
+  CHECK_FALSE(o.pose_graph.line_weights_per_iteration);
   CHECK(o.local_constraints.max_per_node == 2);
   CHECK(o.local_constraints.matcher.min_overlap == 0.5);
   CHECK(o.line_landmarks.min_points == 20);
