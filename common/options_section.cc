@@ -83,4 +83,17 @@ void CheckNonNegative(const Section& s, const std::string& key, double value) {
   if (!(value >= 0.0) || !std::isfinite(value)) s.Fail(s.Key(key), "a number >= 0");
 }
 
+YAML::Node LoadYamlMapping(const std::string& path, const std::string& what) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path + ": cannot read " + what);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": invalid YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw InputError(path + ": expected a mapping at the top level");
+  return root;
+}
+
 }  // namespace mrslam

@@ -91,6 +91,10 @@ class Section {
 void CheckPositive(const Section& s, const std::string& key, double value);
 void CheckNonNegative(const Section& s, const std::string& key, double value);
 
+// A YAML file whose top level is a mapping; throws InputError naming the file ("FILE: cannot
+// read <what>", "FILE: invalid YAML: ...", "FILE: expected a mapping at the top level").
+YAML::Node LoadYamlMapping(const std::string& path, const std::string& what);
+
 }  // namespace mrslam
 
 #endif  // MRSLAM_COMMON_OPTIONS_SECTION_H_

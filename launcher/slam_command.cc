@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/errors.h"
+#include "common/options_section.h"
 #include "datasets/carmen_log.h"
 #include "datasets/offline_figures_json.h"
 #include "datasets/offline_outputs.h"
@@ -29,15 +30,8 @@ void PrintSummary(const datasets::OfflineSlamFigures& f) {
 // scenario that runs log robots gives `mrslam slam` the same SLAM. Throws InputError naming
 // the file (and the key).
 slam::SlamOptions ReadSlamOptionsFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path + ": cannot read the SLAM options file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ": invalid YAML: " + e.what());
-  }
-  if (!root.IsMap() || !root["slam"] || !root["slam"].IsMap()) {
+  const YAML::Node root = LoadYamlMapping(path, "the SLAM options file");
+  if (!root["slam"] || !root["slam"].IsMap()) {
     throw InputError(path + ": expected a 'slam:' mapping at the top level");
   }
   Section section(path, "slam", root["slam"]);

@@ -221,19 +221,6 @@ bool CheckLogTeam(const Section& top, const YAML::Node& robots) {
   return logs != 0;
 }
 
-YAML::Node LoadScenarioYaml(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path + ": cannot read scenario file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ": invalid YAML: " + e.what());
-  }
-  if (!root.IsMap()) throw InputError(path + ": expected a mapping at the top level");
-  return root;
-}
-
 void ReadHeader(Section* top, Scenario* scenario) {
   scenario->name = top->Required<std::string>("name", "a scenario name");
   top->Optional("time_limit", &scenario->time_limit, "a number of simulated seconds");
@@ -362,7 +349,7 @@ std::string DataDirectory() { return mrslam::DataDirectory(MRSLAM_DEFAULT_DATA_D
 Scenario LoadScenario(const std::string& path) {
   Scenario scenario;
   scenario.path = path;
-  const YAML::Node root = LoadScenarioYaml(path);
+  const YAML::Node root = LoadYamlMapping(path, "scenario file");
   Section top(path, "", root);
   ReadHeader(&top, &scenario);
   const YAML::Node robots = top.Raw("robots");
