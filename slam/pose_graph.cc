@@ -61,6 +61,13 @@ double CauchyWeight(double squared, double scale) {
   return 1.0 / (1.0 + squared / (scale * scale));
 }
 
+// The Cauchy weight of a residual `error` with its information.
+template <int N>
+double CauchyWeightOf(const Eigen::Matrix<double, N, 1>& error,
+                      const Eigen::Matrix<double, N, N>& information, double scale) {
+  return CauchyWeight(std::max(0.0, error.dot(information * error)), scale);
+}
+
 // The first variable of a node or a line, or -1 when the optimisation holds it.
 int NodeVariable(const OptimizationProblem& problem, int node) {
   return node >= problem.first_free_node ? 3 * (node - problem.first_free_node) : -1;
@@ -128,7 +135,7 @@ void AddConstraintTerms(const std::vector<PoseConstraint>& constraints,
     const Linearisation l = Linearise(poses[c.from], poses[c.to], c.relative);
     double weight = 1.0;
     if (c.robust) {
-      weight = CauchyWeight(std::max(0.0, l.error.dot(c.information * l.error)), robust_scale);
+      weight = CauchyWeightOf(l.error, c.information, robust_scale);
     }
     const Eigen::Matrix3d information = weight * c.information;
     const int index[2] = {NodeVariable(problem, c.from), NodeVariable(problem, c.to)};
@@ -157,7 +164,7 @@ std::vector<double> LineObservationWeights(const std::vector<LineObservation>& o
   for (const int k : problem.observations) {
     const LineObservation& o = observations[k];
     const Eigen::Vector2d e = LineariseLine(poses[o.node], lines[o.line], o).error;
-    weights.push_back(CauchyWeight(std::max(0.0, e.dot(o.information * e)), robust_scale));
+    weights.push_back(CauchyWeightOf(e, o.information, robust_scale));
   }
   return weights;
 }
@@ -173,9 +180,7 @@ void AddLineObservationTerms(const std::vector<LineObservation>& observations,
     const LineObservation& o = observations[problem.observations[n]];
     const LineLinearisation l = LineariseLine(poses[o.node], lines[o.line], o);
     const double weight =
-        held_weights
-            ? (*held_weights)[n]
-            : CauchyWeight(std::max(0.0, l.error.dot(o.information * l.error)), robust_scale);
+        held_weights ? (*held_weights)[n] : CauchyWeightOf(l.error, o.information, robust_scale);
     const Eigen::Matrix2d information = weight * o.information;
     const int pose_index = NodeVariable(problem, o.node);
     const int line_index = problem.line_variables[o.line];
@@ -257,7 +262,7 @@ double PoseGraph::RobustWeight(const PoseConstraint& constraint) const {
   if (!constraint.robust) return 1.0;
   const Eigen::Vector3d e =
       Linearise(poses_[constraint.from], poses_[constraint.to], constraint.relative).error;
-  return CauchyWeight(std::max(0.0, e.dot(constraint.information * e)), options_.robust_scale);
+  return CauchyWeightOf(e, constraint.information, options_.robust_scale);
 }
 
 OptimizationProblem PoseGraph::Problem(int first_free_node) const {
