@@ -3,6 +3,7 @@
 # benchmark in bench/.
 add_library(mrslam_decide
   frontier_finder.cc
+  frontier_viewpoint.cc
   map_group.cc
   decision.cc
   exploration_monitor.cc

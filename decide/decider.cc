@@ -97,6 +97,7 @@ struct Decider::GroupWork {
   OccupancyGrid grid;  // the group's map with the robots' footprints cleared
   nav::CostMap cost_map;
   bool relaxed = false;  // cost_map has relaxed clearance already: no frontier fitted the disc
+  std::vector<uint8_t> reached;  // cells the disc search reached; only with narrow_view_range
   std::vector<std::vector<std::string>> barred;  // per candidate: robots held back from it
 };
 
@@ -159,7 +160,7 @@ std::vector<Decider::GroupWork> Decider::BuildViews(double time_s,
   std::vector<GroupWork> work;
   for (const MapGroup& group : groups) {
     if (group.grid.empty()) continue;
-    GroupWork w{&group, {}, 0, 0, {}, {}, false, {}};
+    GroupWork w{&group, {}, 0, 0, {}, {}, false, {}, {}};
     for (const GroupMember& member : group.members) {
       auto it = records_.find(member.robot);
       if (it == records_.end()) continue;
@@ -245,20 +246,24 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
   w->grid = ClearFootprints(group.grid, seeds, options_.clear_robot_footprint_m);
   const OccupancyGrid& grid = w->grid;
   w->cost_map = nav::BuildCostMap(grid, options_.cost_map);
-  std::vector<Frontier> found = FindFrontiers(grid, seeds, options_.frontiers, &w->cost_map);
+  std::vector<uint8_t>* reached = options_.narrow_view_range_m > 0.0 ? &w->reached : nullptr;
+  std::vector<Frontier> found =
+      FindFrontiers(grid, seeds, options_.frontiers, &w->cost_map, reached);
   if (found.empty() && options_.relaxed_clearance_m > 0.0) {
     // None fits the disc: the navigators' relaxed clearance may still get there.
     w->cost_map = nav::BuildCostMap(grid, RelaxedCostMapOptions());
     w->relaxed = true;
-    found = FindFrontiers(grid, seeds, options_.frontiers, &w->cost_map);
+    found = FindFrontiers(grid, seeds, options_.frontiers, &w->cost_map, reached);
   }
   const std::vector<Blocked> blocked = BlockedPoints(group, time_s);
   GroupFrontiers published{group.name, {}, {}};
   std::vector<Frontier> frontiers =
       DropBlacklisted(std::move(found), blocked, &w->barred, &published.left);
   if (frontiers.empty()) {
-    std::vector<LeftFrontier> narrow = NarrowFrontiers(*w, seeds, blocked, published.left);
-    for (LeftFrontier& f : narrow) published.left.push_back(std::move(f));
+    NarrowFrontiers narrow = FindNarrowFrontiers(*w, seeds, blocked, published.left);
+    for (LeftFrontier& f : narrow.left) published.left.push_back(std::move(f));
+    frontiers = std::move(narrow.observable);
+    w->barred = std::move(narrow.barred);
   }
   w->first_candidate = static_cast<int>(input->candidates.size());
   for (const Frontier& f : frontiers) {
@@ -280,10 +285,9 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
                            group.grid.resolution() * group.grid.resolution();
 }
 
-std::vector<LeftFrontier> Decider::NarrowFrontiers(const GroupWork& w,
-                                                   const std::vector<Eigen::Vector2d>& seeds,
-                                                   const std::vector<Blocked>& blocked,
-                                                   const std::vector<LeftFrontier>& known) const {
+Decider::NarrowFrontiers Decider::FindNarrowFrontiers(
+    const GroupWork& w, const std::vector<Eigen::Vector2d>& seeds,
+    const std::vector<Blocked>& blocked, const std::vector<LeftFrontier>& known) const {
   // The search through every free cell finds the clusters the disc search found again:
   // those already known keep their reason.
   const int width = w.grid.width();
@@ -291,19 +295,34 @@ std::vector<LeftFrontier> Decider::NarrowFrontiers(const GroupWork& w,
   for (const LeftFrontier& f : known) {
     for (const Eigen::Vector2i& c : f.frontier.cells) known_cell[c.y() * width + c.x()] = true;
   }
-  std::vector<Frontier> fresh;
+  ViewpointOptions view_options;
+  view_options.range_m = options_.narrow_view_range_m;
+  view_options.occupied_threshold = options_.frontiers.occupied_threshold;
+  // Those a robot can look at are sent to where it can see them from, and blacklisted there
+  // when that did not reveal them.
+  std::vector<Frontier> observable, hidden;
   for (Frontier& f : FindFrontiers(w.grid, seeds, options_.frontiers)) {
     const bool seen = std::any_of(f.cells.begin(), f.cells.end(), [&](const Eigen::Vector2i& c) {
       return known_cell[c.y() * width + c.x()];
     });
-    if (!seen) fresh.push_back(std::move(f));
+    if (seen) continue;
+    const std::optional<Eigen::Vector2i> view =
+        w.reached.empty() ? std::nullopt : FindViewpoint(w.grid, w.reached, f, view_options);
+    if (!view) {
+      hidden.push_back(std::move(f));
+      continue;
+    }
+    f.target_cell = *view;
+    f.target = w.grid.geometry.CellCenter(view->x(), view->y());
+    observable.push_back(std::move(f));
   }
-  std::vector<LeftFrontier> left;
-  std::vector<std::vector<std::string>> barred;
-  for (Frontier& f : DropBlacklisted(std::move(fresh), blocked, &barred, &left)) {
-    left.push_back({std::move(f), LeftReason::kTooNarrow});
+  NarrowFrontiers narrow;
+  narrow.observable = DropBlacklisted(std::move(observable), blocked, &narrow.barred, &narrow.left);
+  std::vector<std::vector<std::string>> unused;
+  for (Frontier& f : DropBlacklisted(std::move(hidden), blocked, &unused, &narrow.left)) {
+    narrow.left.push_back({std::move(f), LeftReason::kTooNarrow});
   }
-  return left;
+  return narrow;
 }
 
 void Decider::LeaveUnreached(const std::vector<GroupWork>& work, const DecisionInput& input,

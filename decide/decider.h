@@ -13,6 +13,7 @@
 #include "decide/decision.h"
 #include "decide/exploration_monitor.h"
 #include "decide/frontier_finder.h"
+#include "decide/frontier_viewpoint.h"
 #include "decide/map_group.h"
 #include "nav/cost_map.h"
 #include "nav/grid_planner.h"
@@ -50,6 +51,12 @@ struct DeciderOptions {
   // A robot that can reach none of its group's frontiers is costed again with its disc this
   // much smaller, as its navigator plans when no path fits (NavigatorOptions); 0: never.
   double relaxed_clearance_m = 0.05;
+  // With narrow_view_range_m > 0, a frontier the disc cannot reach (too narrow) is offered
+  // at the nearest place the disc reaches from which a laser sees it within that range
+  // (FindViewpoint), once the group has no other frontier; one that such a visit did not
+  // reveal is left as unobservable. Off by default: the pockets it reveals are small and far
+  // apart, so it lengthens runs much more than it adds coverage (docs/decisions.md).
+  double narrow_view_range_m = 0.0;
 };
 
 // The navigator's report of a robot (robot_status_t), in its own map frame.
@@ -177,13 +184,19 @@ class Decider {
                                         const std::vector<Blocked>& blocked,
                                         std::vector<std::vector<std::string>>* barred,
                                         std::vector<LeftFrontier>* left) const;
-  // The frontiers of a group none of whose frontiers fits its robots' discs: found through
-  // every free cell instead, each left as too narrow (or as given up, where blacklisted);
-  // clusters that share a cell with one already `known` are skipped.
-  std::vector<LeftFrontier> NarrowFrontiers(const GroupWork& w,
-                                            const std::vector<Eigen::Vector2d>& seeds,
-                                            const std::vector<Blocked>& blocked,
-                                            const std::vector<LeftFrontier>& known) const;
+  // The frontiers of a group none of whose frontiers fits its robots' discs, found through
+  // every free cell instead; clusters that share a cell with one already `known` are skipped.
+  // Those a robot can look at from where its disc fits (only with narrow_view_range), with the
+  // robots held back from each, go into `observable`; the rest are left as too narrow (or as
+  // given up, where blacklisted).
+  struct NarrowFrontiers {
+    std::vector<Frontier> observable;
+    std::vector<std::vector<std::string>> barred;
+    std::vector<LeftFrontier> left;
+  };
+  NarrowFrontiers FindNarrowFrontiers(const GroupWork& w, const std::vector<Eigen::Vector2d>& seeds,
+                                      const std::vector<Blocked>& blocked,
+                                      const std::vector<LeftFrontier>& known) const;
   // Moves the candidates that no live robot reaches, and that are not held back from one that
   // does, from the offered frontiers to the left ones.
   void LeaveUnreached(const std::vector<GroupWork>& work, const DecisionInput& input,

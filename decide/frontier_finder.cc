@@ -72,12 +72,14 @@ class FrontierSearch {
 };
 
 // Wavefront over free space from the seeds, marking frontier cells on the way: the reached
-// frontier cells in the order they were reached.
+// frontier cells in the order they were reached. `visited` gets every reached cell.
 std::vector<int> ReachedFrontierCells(FrontierSearch* search,
                                       const std::vector<Eigen::Vector2d>& seeds,
-                                      std::vector<uint8_t>* is_frontier) {
+                                      std::vector<uint8_t>* is_frontier,
+                                      std::vector<uint8_t>* visited_cells) {
   const GridGeometry& g = search->geometry();
-  std::vector<uint8_t> visited(g.NumCells(), 0);
+  std::vector<uint8_t>& visited = *visited_cells;
+  visited.assign(g.NumCells(), 0);
   std::deque<int> queue;
   for (const Eigen::Vector2d& seed : seeds) {
     const Eigen::Vector2i c = g.CellOf(seed);
@@ -174,13 +176,18 @@ void PlaceTarget(const GridGeometry& g, const std::vector<Eigen::Vector2i>& reac
 
 std::vector<Frontier> FindFrontiers(const OccupancyGrid& grid,
                                     const std::vector<Eigen::Vector2d>& seeds,
-                                    const FrontierOptions& options, const nav::CostMap* cost_map) {
+                                    const FrontierOptions& options, const nav::CostMap* cost_map,
+                                    std::vector<uint8_t>* reached_cells) {
   std::vector<Frontier> frontiers;
+  if (reached_cells) reached_cells->clear();
   if (grid.empty()) return frontiers;
   FrontierSearch search(grid, options, cost_map);
   const GridGeometry& g = grid.geometry;
   std::vector<uint8_t> is_frontier(g.NumCells(), 0);
-  const std::vector<int> frontier_cells = ReachedFrontierCells(&search, seeds, &is_frontier);
+  std::vector<uint8_t> reached;
+  const std::vector<int> frontier_cells =
+      ReachedFrontierCells(&search, seeds, &is_frontier, &reached);
+  if (reached_cells) *reached_cells = reached;
 
   // 8-connected clusters, seeded by the reached frontier cells. A cluster grows through every
   // frontier cell next to it, reached or not (a door's cells next to its jambs are too close

@@ -46,11 +46,13 @@ struct Frontier {
 // disc fits in, so frontiers behind gaps narrower than the robot are not reachable. A cluster
 // is seeded by reached frontier cells but also takes in the unreached frontier cells it
 // touches (a door's cells next to its jambs), so that its size is the opening's; its target is
-// always a reached cell.
+// always a reached cell. `reached_cells`, when given, gets the wavefront's reached cells (1):
+// where the robots can go; empty for an empty grid.
 std::vector<Frontier> FindFrontiers(const OccupancyGrid& grid,
                                     const std::vector<Eigen::Vector2d>& seeds,
                                     const FrontierOptions& options = {},
-                                    const nav::CostMap* cost_map = nullptr);
+                                    const nav::CostMap* cost_map = nullptr,
+                                    std::vector<uint8_t>* reached_cells = nullptr);
 
 }  // namespace mrslam::decide
 

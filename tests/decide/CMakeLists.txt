@@ -1,6 +1,6 @@
 # Decision-making tests (frontiers, decision tree, groups, end detection): area decide.
 mrslam_add_catch_test(mrslam_decide_tests decide
-  SOURCES frontier_finder_test.cc map_group_test.cc decision_test.cc
+  SOURCES frontier_finder_test.cc frontier_viewpoint_test.cc map_group_test.cc decision_test.cc
           exploration_monitor_test.cc decider_test.cc group_builder_test.cc
           decide_config_test.cc
   LIBS mrslam::decide mrslam_decide_app_lib)

@@ -23,12 +23,14 @@ TEST_CASE("decide options: an empty section gives the defaults") {
   CHECK(read.period_s == defaults.period_s);
   CHECK(read.decider.status_timeout_s == defaults.decider.status_timeout_s);
   CHECK(read.decider.end.confirm_rounds == defaults.decider.end.confirm_rounds);
+  CHECK(read.decider.narrow_view_range_m == 0.0);
 }
 
 TEST_CASE("decide options: keys reach their fields") {
   const DecideProcessOptions o = Read(
       "{policy: nearest, period: 2, min_frontier_size: 0.6, status_timeout: 4,"
-      " blacklist_ttl: 30, adopt_grace: 2, end_min_time: 5, end_confirm_rounds: 2}");
+      " blacklist_ttl: 30, adopt_grace: 2, end_min_time: 5, end_confirm_rounds: 2,"
+      " narrow_view_range: 1.5}");
   CHECK(o.decider.policy == Policy::kNearest);
   CHECK(o.period_s == 2.0);
   CHECK(o.decider.frontiers.min_size_m == 0.6);
@@ -37,6 +39,7 @@ TEST_CASE("decide options: keys reach their fields") {
   CHECK(o.decider.adopt_grace_s == 2.0);
   CHECK(o.decider.end.min_time_s == 5.0);
   CHECK(o.decider.end.confirm_rounds == 2);
+  CHECK(o.decider.narrow_view_range_m == 1.5);
 }
 
 TEST_CASE("decide options: a typo or a bad value names the file and key") {

@@ -21,6 +21,14 @@ OccupancyGrid RoomWithDoor(bool door_open = true) {
   return testing::GridFromAscii(rows, 0.05);
 }
 
+// The door narrowed to 8 cells (0.40 m): wider than the disc, but the planner's lethal band
+// (0.177 m plus half a cell from the jambs' centres) closes it.
+OccupancyGrid RoomWithNarrowDoor() {
+  OccupancyGrid room = RoomWithDoor();
+  for (int x = 40; x < 52; ++x) room.at(x, 41) = x >= 42 && x < 50 ? kCellFree : kCellOccupied;
+  return room;
+}
+
 RobotReport Report(NavState state, double mapkno = 0.5, double dtrav = 0.0) {
   RobotReport r;
   r.state = state;
@@ -43,6 +51,17 @@ const TargetCommand* CommandFor(const RoundResult& round, const std::string& rob
   return nullptr;
 }
 
+// Jade stopped at (0.5, 0.5) at t = 0: the order of the first round, which must send her.
+TargetCommand FirstOrderOfStoppedJade(Decider* decider, const MapGroup& jade) {
+  decider->ReportPose("Jade", Rigid2(0.5, 0.5, 0.0), 0.0);
+  decider->ReportStatus("Jade", Report(NavState::kStopped), 0.0);
+  const RoundResult round = decider->Decide(0.0, {jade});
+  const TargetCommand* first = CommandFor(round, "Jade");
+  REQUIRE(first);
+  REQUIRE_FALSE(first->cancel);
+  return *first;
+}
+
 TEST_CASE("decider sends a lone robot to the frontier of its own map", "[decide]") {
   Decider decider({"Jade"}, FastEnd());
   decider.ReportPose("Jade", Rigid2(0.5, 0.5, 0.0), 0.0);
@@ -62,36 +81,76 @@ TEST_CASE("decider sends a lone robot to the frontier of its own map", "[decide]
 }
 
 TEST_CASE("decider sends a robot through a door only relaxed clearance passes", "[decide]") {
-  // The door narrowed to 8 cells (0.40 m): wider than the disc, but the planner's lethal band
-  // (0.177 m plus half a cell from the jambs' centres) closes it.
-  OccupancyGrid room = RoomWithDoor();
-  for (int x = 40; x < 52; ++x) room.at(x, 41) = x >= 42 && x < 50 ? kCellFree : kCellOccupied;
-  for (const double relaxed : {0.05, 0.0}) {
+  const OccupancyGrid room = RoomWithNarrowDoor();
+  struct Case {
+    double relaxed, view_range;
+  };
+  for (const Case c : {Case{0.05, 1.5}, Case{0.0, 1.5}, Case{0.0, 0.0}}) {
     DeciderOptions options = FastEnd();
-    options.relaxed_clearance_m = relaxed;
+    options.relaxed_clearance_m = c.relaxed;
+    options.narrow_view_range_m = c.view_range;
     Decider decider({"Jade"}, options);
     decider.ReportPose("Jade", Rigid2(0.5, 0.5, 0.0), 0.0);
     decider.ReportStatus("Jade", Report(NavState::kStopped), 0.0);
     const RoundResult round = decider.Decide(0.0, {{"Jade", room, {{"Jade", Rigid2::Identity()}}}});
-    INFO("relaxed clearance " << relaxed);
+    INFO("relaxed clearance " << c.relaxed << ", view range " << c.view_range);
     const TargetCommand* cmd = CommandFor(round, "Jade");
-    if (relaxed > 0.0) {
+    REQUIRE(round.frontiers.size() == 1);
+    if (c.relaxed > 0.0) {
       CHECK(round.num_frontiers == 1);
       REQUIRE(cmd);
       CHECK_FALSE(cmd->cancel);
       CHECK(cmd->point.x() == Approx(2.3).margin(0.06));
       CHECK(round.frontiers[0].left.empty());
+    } else if (c.view_range > 0.0) {
+      // Too narrow to pass, but in sight from the room: the robot is sent to look at it from
+      // where its disc fits, below the door.
+      CHECK(round.num_frontiers == 1);
+      REQUIRE(cmd);
+      CHECK_FALSE(cmd->cancel);
+      CHECK(cmd->point.x() == Approx(2.3).margin(0.3));
+      CHECK(cmd->point.y() < 2.05);
+      CHECK(cmd->point.y() > 2.05 - 1.5);
+      CHECK(round.frontiers[0].left.empty());
     } else {
       CHECK(round.num_frontiers == 0);
       CHECK((cmd == nullptr || cmd->cancel));
       // The door's frontier is still in the map: it is left, as too narrow for the disc.
-      REQUIRE(round.frontiers.size() == 1);
       CHECK(round.frontiers[0].frontiers.empty());
       REQUIRE(round.frontiers[0].left.size() == 1);
       CHECK(round.frontiers[0].left[0].reason == LeftReason::kTooNarrow);
       CHECK(round.frontiers[0].left[0].frontier.centroid.x() == Approx(2.3).margin(0.06));
     }
   }
+}
+
+TEST_CASE("decider drops a narrow frontier that its viewpoint did not reveal", "[decide]") {
+  const OccupancyGrid room = RoomWithNarrowDoor();
+  DeciderOptions options = FastEnd();
+  options.relaxed_clearance_m = 0.0;
+  options.narrow_view_range_m = 1.5;
+  Decider decider({"Jade"}, options);
+  const MapGroup jade{"Jade", room, {{"Jade", Rigid2::Identity()}}};
+  const TargetCommand view = FirstOrderOfStoppedJade(&decider, jade);
+
+  // Jade gets there and looks, but the map (this test's) shows nothing new: past the revisit
+  // grace the frontier is left as unobservable, and the end follows.
+  RobotReport reached = Report(NavState::kStopped);
+  reached.target_id = view.target_id;
+  reached.target = view.point;
+  reached.outcome = nav::TargetOutcome::kReached;
+  decider.ReportPose("Jade", Rigid2(view.point, 0.0), 5.0);
+  decider.ReportStatus("Jade", reached, 5.0);
+  const double later = 5.0 + decider.options().revisit_grace_s + 1.0;
+  decider.ReportStatus("Jade", Report(NavState::kStopped), later);
+  RoundResult round = decider.Decide(later, {jade});
+  CHECK(round.num_frontiers == 0);
+  CHECK(CommandFor(round, "Jade")->cancel);
+  REQUIRE(round.frontiers.size() == 1);
+  REQUIRE(round.frontiers[0].left.size() == 1);
+  CHECK(round.frontiers[0].left[0].reason == LeftReason::kUnobservable);
+  round = decider.Decide(later + 1.0, {jade});
+  CHECK(round.finished);
 }
 
 TEST_CASE("decider converts a merged group's target into the robot's own map frame", "[decide]") {
@@ -189,10 +248,7 @@ TEST_CASE("decider reacts to each outcome the navigator reports for its order", 
   const bool gave_up = nav::GaveUp(outcome);
   Decider decider({"Jade"}, FastEnd());
   MapGroup jade{"Jade", RoomWithDoor(), {{"Jade", Rigid2::Identity()}}};
-  decider.ReportPose("Jade", Rigid2(0.5, 0.5, 0.0), 0.0);
-  decider.ReportStatus("Jade", Report(NavState::kStopped), 0.0);
-  const TargetCommand first = *CommandFor(decider.Decide(0.0, {jade}), "Jade");
-  REQUIRE_FALSE(first.cancel);
+  const TargetCommand first = FirstOrderOfStoppedJade(&decider, jade);
 
   // The navigator no longer has the target. Paused, the robot keeps its order, which the
   // decider re-sends while it holds the order for followed: only an outcome that ends it
