@@ -8,8 +8,10 @@
 namespace mrslam::decide {
 namespace {
 
-double Score(const DecisionInput& in, const DecisionOptions& o, int r, int c) {
-  return FrontierScore(in.cost[r][c], in.candidates[c].size_m, o);
+// `bonus`: IsolationBonus's, per candidate.
+double Score(const DecisionInput& in, const DecisionOptions& o, const std::vector<double>& bonus,
+             int r, int c) {
+  return FrontierScore(in.cost[r][c], in.candidates[c].size_m, o) - bonus[c];
 }
 
 bool ClearlyBetter(double challenger, double current, const DecisionOptions& o) {
@@ -202,13 +204,14 @@ Order OrderStopped(const DecisionInput& in, int r, int rank, Claims* claims) {
 
 // An operating robot gets the best-scoring free frontier unless it still holds its target;
 // then it keeps that one unless another is clearly better.
-Order OrderOperating(const DecisionInput& in, const DecisionOptions& o, int r, int rank,
-                     int current, Claims* claims) {
+Order OrderOperating(const DecisionInput& in, const DecisionOptions& o,
+                     const std::vector<double>& bonus, int r, int rank, int current,
+                     Claims* claims) {
   const auto unclaimed = [&](int c) {
     return claims->owner[c] < 0 && (claims->reserved[c] < 0 || claims->reserved[c] == r);
   };
   const int best = ArgMin(
-      in, r, [&](int c) { return Score(in, o, r, c); }, unclaimed);
+      in, r, [&](int c) { return Score(in, o, bonus, r, c); }, unclaimed);
   const bool holds_current = current >= 0 && claims->owner[current] == r;
   if (!holds_current) {
     const bool separated = claims->separated[r];
@@ -219,8 +222,8 @@ Order OrderOperating(const DecisionInput& in, const DecisionOptions& o, int r, i
     return {OrderKind::kAssign, best, separated ? Branch::kSeparated : Branch::kNewTarget, rank};
   }
   const double current_score =
-      std::isfinite(in.cost[r][current]) ? Score(in, o, r, current) : kUnreachable;
-  if (best >= 0 && ClearlyBetter(Score(in, o, r, best), current_score, o)) {
+      std::isfinite(in.cost[r][current]) ? Score(in, o, bonus, r, current) : kUnreachable;
+  if (best >= 0 && ClearlyBetter(Score(in, o, bonus, r, best), current_score, o)) {
     claims->owner[current] = -1;  // back in the pool for the robots served after it
     claims->owner[best] = r;
     return {OrderKind::kAssign, best, Branch::kReplacedBetter, rank};
@@ -229,6 +232,22 @@ Order OrderOperating(const DecisionInput& in, const DecisionOptions& o, int r, i
 }
 
 }  // namespace
+
+std::vector<double> IsolationBonus(const DecisionInput& input, const DecisionOptions& options) {
+  const int n = static_cast<int>(input.candidates.size());
+  std::vector<double> bonus(n, 0.0);
+  if (options.isolation_gain <= 0.0) return bonus;
+  for (int c = 0; c < n; ++c) {
+    const Candidate& candidate = input.candidates[c];
+    double nearest = options.isolation_cap_m;
+    for (int k = 0; k < n; ++k) {
+      if (k == c || input.candidates[k].group != candidate.group) continue;
+      nearest = std::min(nearest, (input.candidates[k].point - candidate.point).norm());
+    }
+    bonus[c] = options.isolation_gain * nearest;
+  }
+  return bonus;
+}
 
 std::vector<Order> DecidePaper(const DecisionInput& in, const DecisionOptions& o) {
   const int n = static_cast<int>(in.robots.size());
@@ -244,12 +263,13 @@ std::vector<Order> DecidePaper(const DecisionInput& in, const DecisionOptions& o
     if (s == NavState::kStopped) stopped.push_back(r);
   }
   ReserveForStopped(in, o, stopped, &claims);
+  const std::vector<double> bonus = IsolationBonus(in, o);
   const std::vector<int> order = ServiceOrder(in, pending);
   for (int rank = 0; rank < static_cast<int>(order.size()); ++rank) {
     const int r = order[rank];
     orders[r] = in.robots[r].state == NavState::kStopped
                     ? OrderStopped(in, r, rank, &claims)
-                    : OrderOperating(in, o, r, rank, current[r], &claims);
+                    : OrderOperating(in, o, bonus, r, rank, current[r], &claims);
   }
   return orders;
 }

@@ -98,6 +98,13 @@ struct DecisionOptions {
   double influence_radius_m = 4.0;
   double cost_scale_m = 10.0;
   double keep_bonus = 0.15;  // hysteresis for the current target
+  // Improvement on the paper's score, for the tail: a frontier far from every other frontier of
+  // its group scores better by isolation_gain times that distance (m, at most isolation_cap_m).
+  // Leaving such a pocket behind costs a trip back to it later; a frontier among others is
+  // passed again anyway. Only operating robots score (stopped ones take the nearest, the
+  // paper's rule). 0: off, the paper.
+  double isolation_gain = 0.0;
+  double isolation_cap_m = 8.0;
 };
 
 // The paper's decision tree (Fig. 6), one round over every robot. See README.md.
@@ -118,6 +125,9 @@ std::vector<Order> Decide(Policy policy, const DecisionInput& input,
 inline double FrontierScore(double path_cost, double size_m, const DecisionOptions& options) {
   return path_cost - options.size_gain * std::min(size_m, options.size_cap_m);
 }
+
+// Per candidate, what DecisionOptions::isolation_gain takes off its score (0 when off).
+std::vector<double> IsolationBonus(const DecisionInput& input, const DecisionOptions& options);
 
 // The candidate a robot's target lies on, or -1.
 int MatchTarget(const DecisionInput& input, int robot, double match_radius_m);

@@ -26,6 +26,8 @@ DecideProcessOptions ReadDecideOptions(Section& section) {
   section.OptionalNonNegative("adopt_grace", &d.adopt_grace_s, "s");
   section.OptionalNonNegative("relaxed_clearance", &d.relaxed_clearance_m, "m");
   section.OptionalNonNegative("narrow_view_range", &d.narrow_view_range_m, "m");
+  section.OptionalNonNegative("isolation_gain", &d.decision.isolation_gain, "m per m");
+  section.OptionalPositive("isolation_cap", &d.decision.isolation_cap_m, "m");
   section.OptionalNonNegative("end_min_time", &d.end.min_time_s, "s");
   section.OptionalCount("end_confirm_rounds", &d.end.confirm_rounds, 1);
   section.RejectUnknownKeys();

@@ -1,6 +1,7 @@
 #include "decide/decision.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "common/errors.h"
 
@@ -242,6 +243,41 @@ TEST_CASE("decision tree: a robot whose frontier is gone gets a new one, none le
   orders = DecidePaper(empty.Done());
   CHECK(orders[mars].kind == OrderKind::kIdle);
   CHECK(orders[mars].branch == Branch::kNoFrontier);
+}
+
+TEST_CASE("decision tree: with isolation_gain a pocket far from the rest is taken first",
+          "[decide]") {
+  // Three frontiers close together 3 m east, one pocket alone 4 m west: the paper's score
+  // sends Jade east, leaving the pocket for a trip back later.
+  World w;
+  const int jade = w.AddRobot("Jade", NavState::kOperation, {0, 0});
+  w.Heading(jade, {0, 9}, 9.0);  // no longer a frontier
+  const int east = w.AddFrontier({3, 0});
+  w.AddFrontier({3.5, 0.5});
+  w.AddFrontier({3.5, -0.5});
+  const int pocket = w.AddFrontier({-4, 0});
+  const DecisionInput& input = w.Done();
+  CHECK(DecidePaper(input)[jade].candidate == east);
+
+  DecisionOptions options;
+  options.isolation_gain = 0.5;
+  const std::vector<double> bonus = IsolationBonus(input, options);
+  REQUIRE(bonus.size() == 4);
+  CHECK(bonus[east] == Approx(0.5 * std::sqrt(0.5)));
+  CHECK(bonus[pocket] == Approx(0.5 * 7.0));
+  const Order order = DecidePaper(input, options)[jade];
+  CHECK(order.branch == Branch::kNewTarget);
+  CHECK(order.candidate == pocket);
+
+  // The distance counts up to the cap only, so a far pocket does not draw robots across the
+  // building; a robot that is stopped takes the nearest, as the paper's tree says.
+  options.isolation_cap_m = 1.0;
+  CHECK(IsolationBonus(input, options)[pocket] == Approx(0.5));
+  CHECK(DecidePaper(input, options)[jade].candidate == east);
+  World stopped = w;
+  stopped.input.robots[jade].state = NavState::kStopped;
+  options.isolation_cap_m = 8.0;
+  CHECK(DecidePaper(stopped.Done(), options)[jade].candidate == east);
 }
 
 TEST_CASE("decision tree: unreachable frontiers and other groups' frontiers are never given",
