@@ -85,7 +85,17 @@ void Decider::LearnFromFirstStatus(const std::string& robot, const RobotReport& 
 
 void Decider::ReportPose(const std::string& robot, const Rigid2& pose_in_own_map, double) {
   auto it = records_.find(robot);
-  if (it != records_.end()) it->second.pose = pose_in_own_map;
+  if (it == records_.end()) return;
+  RobotRecord& record = it->second;
+  record.pose = pose_in_own_map;
+  if (options_.clear_robot_trail_m <= 0.0) return;
+  // Points half a footprint apart leave no gap in the cleared band between them.
+  const double spacing = 0.5 * options_.clear_robot_footprint_m;
+  const Eigen::Vector2d& p = pose_in_own_map.translation();
+  if (!record.trail.empty() && (record.trail.back() - p).norm() < spacing) return;
+  record.trail.push_back(p);
+  const size_t max_points = static_cast<size_t>(std::ceil(options_.clear_robot_trail_m / spacing));
+  while (record.trail.size() > max_points) record.trail.pop_front();
 }
 
 // A group's share of the round: its robots' views, its candidates and its cost map.
@@ -98,6 +108,7 @@ struct Decider::GroupWork {
   nav::CostMap cost_map;
   bool relaxed = false;  // cost_map has relaxed clearance already: no frontier fitted the disc
   std::vector<uint8_t> reached;  // cells the disc search reached; only with narrow_view_range
+  std::vector<Eigen::Vector2d> trails;           // the live robots' trails, group frame
   std::vector<std::vector<std::string>> barred;  // per candidate: robots held back from it
 };
 
@@ -160,14 +171,17 @@ std::vector<Decider::GroupWork> Decider::BuildViews(double time_s,
   std::vector<GroupWork> work;
   for (const MapGroup& group : groups) {
     if (group.grid.empty()) continue;
-    GroupWork w{&group, {}, 0, 0, {}, {}, false, {}, {}};
+    GroupWork w{&group, {}, 0, 0, {}, {}, false, {}, {}, {}};
     for (const GroupMember& member : group.members) {
       auto it = records_.find(member.robot);
       if (it == records_.end()) continue;
       RobotRecord& record = it->second;
       if (!record.pose) continue;
       const RobotView view = ViewOf(group, member, &record, time_s);
-      if (view.state != NavState::kFailure) ++summary->live_robots_with_maps;
+      if (view.state != NavState::kFailure) {
+        ++summary->live_robots_with_maps;
+        for (const Eigen::Vector2d& p : record.trail) w.trails.push_back(member.map_to_group * p);
+      }
       w.views.push_back(static_cast<int>(input->robots.size()));
       input->robots.push_back(view);
       view_robot->push_back(member.robot);
@@ -243,7 +257,9 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
   for (const int v : w->views) {
     if (input->robots[v].state != NavState::kFailure) seeds.push_back(input->robots[v].position);
   }
-  w->grid = ClearFootprints(group.grid, seeds, options_.clear_robot_footprint_m);
+  std::vector<Eigen::Vector2d> cleared = seeds;
+  cleared.insert(cleared.end(), w->trails.begin(), w->trails.end());
+  w->grid = ClearFootprints(group.grid, cleared, options_.clear_robot_footprint_m);
   const OccupancyGrid& grid = w->grid;
   w->cost_map = nav::BuildCostMap(grid, options_.cost_map);
   std::vector<uint8_t>* reached = options_.narrow_view_range_m > 0.0 ? &w->reached : nullptr;

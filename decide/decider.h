@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -43,6 +44,11 @@ struct DeciderOptions {
   // wins) two robots side by side in a dead end would otherwise wall each other in. Just
   // over the Kobuki's radius (0.177 m), so that walls the robot is not touching stay.
   double clear_robot_footprint_m = 0.23;
+  // The same along the last this many metres of each live robot's own path: its disc went
+  // there, so a teammate's wall cells on it are misplaced (maps merged a few centimetres off,
+  // or the robot itself seen as an obstacle), and must not shut the robot in where it came
+  // in. 0: only around where the robots are.
+  double clear_robot_trail_m = 0.0;
   // A decision-maker that starts while the robots are under way (a restart) adopts the
   // target each robot's first status says it is following, and keeps it this long: its
   // picture of the maps and groups is still incomplete, and the team should not all be sent
@@ -148,6 +154,9 @@ class Decider {
     std::optional<RobotReport> report;
     double report_time_s = -1.0;
     std::optional<Rigid2> pose;
+    // Where it went, own map frame, newest last: kTrailSpacing apart, clear_robot_trail_m
+    // in all.
+    std::deque<Eigen::Vector2d> trail;
     // The last order sent (own map frame), while it is meant to be followed.
     bool has_order = false;
     int64_t order_id = -1;

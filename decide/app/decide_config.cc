@@ -23,6 +23,7 @@ DecideProcessOptions ReadDecideOptions(Section& section) {
   section.OptionalNonNegative("blacklist_ttl", &d.blacklist_ttl_s, "s");
   section.OptionalNonNegative("revisit_grace", &d.revisit_grace_s, "s");
   section.OptionalNonNegative("clear_robot_footprint", &d.clear_robot_footprint_m, "m");
+  section.OptionalNonNegative("clear_robot_trail", &d.clear_robot_trail_m, "m");
   section.OptionalNonNegative("adopt_grace", &d.adopt_grace_s, "s");
   section.OptionalNonNegative("relaxed_clearance", &d.relaxed_clearance_m, "m");
   section.OptionalNonNegative("narrow_view_range", &d.narrow_view_range_m, "m");

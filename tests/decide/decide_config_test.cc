@@ -31,7 +31,7 @@ TEST_CASE("decide options: keys reach their fields") {
   const DecideProcessOptions o = Read(
       "{policy: nearest, period: 2, min_frontier_size: 0.6, status_timeout: 4,"
       " blacklist_ttl: 30, adopt_grace: 2, end_min_time: 5, end_confirm_rounds: 2,"
-      " narrow_view_range: 1.5, isolation_gain: 2, isolation_cap: 6}");
+      " narrow_view_range: 1.5, isolation_gain: 2, isolation_cap: 6, clear_robot_trail: 20}");
   CHECK(o.decider.policy == Policy::kNearest);
   CHECK(o.period_s == 2.0);
   CHECK(o.decider.frontiers.min_size_m == 0.6);
@@ -43,6 +43,7 @@ TEST_CASE("decide options: keys reach their fields") {
   CHECK(o.decider.narrow_view_range_m == 1.5);
   CHECK(o.decider.decision.isolation_gain == 2.0);
   CHECK(o.decider.decision.isolation_cap_m == 6.0);
+  CHECK(o.decider.clear_robot_trail_m == 20.0);
 }
 
 TEST_CASE("decide options: a typo or a bad value names the file and key") {

@@ -21,6 +21,16 @@ OccupancyGrid RoomWithDoor(bool door_open = true) {
   return testing::GridFromAscii(rows, 0.05);
 }
 
+// RoomWithDoor split by a wall at x = 1.5 m with a 0.6 m gap (y = 0.5-1.05 m), closed or not.
+OccupancyGrid SplitRoomWithDoor(bool gap_open) {
+  OccupancyGrid room = RoomWithDoor();
+  for (int y = 1; y <= 40; ++y) {
+    const bool in_gap = y >= 10 && y <= 21;
+    room.at(30, y) = in_gap && gap_open ? kCellFree : kCellOccupied;
+  }
+  return room;
+}
+
 // The door narrowed to 8 cells (0.40 m): wider than the disc, but the planner's lethal band
 // (0.177 m plus half a cell from the jambs' centres) closes it.
 OccupancyGrid RoomWithNarrowDoor() {
@@ -122,6 +132,39 @@ TEST_CASE("decider sends a robot through a door only relaxed clearance passes", 
       CHECK(round.frontiers[0].left[0].frontier.centroid.x() == Approx(2.3).margin(0.06));
     }
   }
+}
+
+TEST_CASE("decider clears a robot's trail, so walls misplaced on it do not shut it in",
+          "[decide]") {
+  // Jade came into the room's west half through the gap; in the group's map a teammate's
+  // wall cells (maps merged a little off) close it, and the door's frontier lies east.
+  const MapGroup group{"Jade", SplitRoomWithDoor(false), {{"Jade", Rigid2::Identity()}}};
+  for (const double trail : {0.0, 0.5, 5.0}) {
+    DeciderOptions options = FastEnd();
+    options.clear_robot_trail_m = trail;
+    Decider decider({"Jade"}, options);
+    for (double x = 2.5; x >= 0.5 - 1e-9; x -= 0.02) {
+      decider.ReportPose("Jade", Rigid2(x, 0.75, M_PI), 0.0);
+    }
+    decider.ReportStatus("Jade", Report(NavState::kStopped), 0.0);
+    const RoundResult round = decider.Decide(0.0, {group});
+    const TargetCommand* cmd = CommandFor(round, "Jade");
+    INFO("trail " << trail << " m");
+    if (trail >= 5.0) {
+      REQUIRE(cmd);
+      CHECK_FALSE(cmd->cancel);
+      CHECK(cmd->point.x() == Approx(2.3).margin(0.06));
+    } else {
+      // Without a trail, or with one too short to reach back to the gap, Jade is shut in.
+      CHECK(round.num_frontiers == 0);
+      CHECK((cmd == nullptr || cmd->cancel));
+    }
+  }
+  // The gap open, the same order comes without any trail.
+  Decider open({"Jade"}, FastEnd());
+  const TargetCommand first = FirstOrderOfStoppedJade(
+      &open, {"Jade", SplitRoomWithDoor(true), {{"Jade", Rigid2::Identity()}}});
+  CHECK(first.point.x() == Approx(2.3).margin(0.06));
 }
 
 TEST_CASE("decider drops a narrow frontier that its viewpoint did not reveal", "[decide]") {
