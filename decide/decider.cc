@@ -108,7 +108,11 @@ struct Decider::GroupWork {
   nav::CostMap cost_map;
   bool relaxed = false;  // cost_map has relaxed clearance already: no frontier fitted the disc
   std::vector<uint8_t> reached;  // cells the disc search reached; only with narrow_view_range
-  std::vector<Eigen::Vector2d> trails;           // the live robots' trails, group frame
+  struct Trail {
+    std::vector<Eigen::Vector2d> points;  // the robot's own map frame
+    const GroupMember* member;
+  };
+  std::vector<Trail> trails;                     // the live robots'
   std::vector<std::vector<std::string>> barred;  // per candidate: robots held back from it
 };
 
@@ -180,7 +184,9 @@ std::vector<Decider::GroupWork> Decider::BuildViews(double time_s,
       const RobotView view = ViewOf(group, member, &record, time_s);
       if (view.state != NavState::kFailure) {
         ++summary->live_robots_with_maps;
-        for (const Eigen::Vector2d& p : record.trail) w.trails.push_back(member.map_to_group * p);
+        if (!record.trail.empty()) {
+          w.trails.push_back({{record.trail.begin(), record.trail.end()}, &member});
+        }
       }
       w.views.push_back(static_cast<int>(input->robots.size()));
       input->robots.push_back(view);
@@ -257,9 +263,11 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
   for (const int v : w->views) {
     if (input->robots[v].state != NavState::kFailure) seeds.push_back(input->robots[v].position);
   }
-  std::vector<Eigen::Vector2d> cleared = seeds;
-  cleared.insert(cleared.end(), w->trails.begin(), w->trails.end());
-  w->grid = ClearFootprints(group.grid, cleared, options_.clear_robot_footprint_m);
+  w->grid = ClearFootprints(group.grid, seeds, options_.clear_robot_footprint_m);
+  for (const GroupWork::Trail& trail : w->trails) {
+    ClearTrail(trail.points, trail.member->map_to_group, trail.member->own_map,
+               options_.clear_robot_footprint_m, options_.frontiers.occupied_threshold, &w->grid);
+  }
   const OccupancyGrid& grid = w->grid;
   w->cost_map = nav::BuildCostMap(grid, options_.cost_map);
   std::vector<uint8_t>* reached = options_.narrow_view_range_m > 0.0 ? &w->reached : nullptr;

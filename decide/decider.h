@@ -44,10 +44,11 @@ struct DeciderOptions {
   // wins) two robots side by side in a dead end would otherwise wall each other in. Just
   // over the Kobuki's radius (0.177 m), so that walls the robot is not touching stay.
   double clear_robot_footprint_m = 0.23;
-  // The same along the last this many metres of each live robot's own path: its disc went
-  // there, so a teammate's wall cells on it are misplaced (maps merged a few centimetres off,
-  // or the robot itself seen as an obstacle), and must not shut the robot in where it came
-  // in. 0: only around where the robots are.
+  // The same along the last this many metres of each live robot's own path, where its own
+  // map has the cells free (ClearTrail): its disc went there, so a teammate's wall cells on
+  // it are misplaced (maps merged a few centimetres off, or the robot itself seen as an
+  // obstacle), and must not shut the robot in where it came in. 0: only around where the
+  // robots are.
   double clear_robot_trail_m = 0.0;
   // A decision-maker that starts while the robots are under way (a restart) adopts the
   // target each robot's first status says it is following, and keeps it this long: its

@@ -14,6 +14,7 @@ namespace mrslam::decide {
 struct GroupMember {
   std::string robot;
   Rigid2 map_to_group;  // takes points of the robot's own map frame into the group frame
+  const OccupancyGrid* own_map = nullptr;  // the robot's own map, when the builder has it
 };
 
 // Robots whose maps are merged (Algorithm 1's virtual robot, e.g. "Jade_Luna"), or one robot
@@ -52,6 +53,14 @@ OccupancyGrid ComposeGrids(const std::vector<PlacedGrid>& inputs, double resolut
 // frame) are free: the robots' own discs, which other robots' maps hold as obstacles.
 OccupancyGrid ClearFootprints(const OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points,
                               double radius);
+
+// Frees the occupied cells of `grid` within `radius` of a robot's trail (`points` in its own
+// map frame, `own_to_grid` into the grid's), where the robot's own map (when given) has the
+// cell free: its disc went there, so the wall is a teammate's, misplaced, and where its own
+// map has a wall the trail ran beside it.
+void ClearTrail(const std::vector<Eigen::Vector2d>& points, const Rigid2& own_to_grid,
+                const OccupancyGrid* own_map, double radius, int occupied_threshold,
+                OccupancyGrid* grid);
 
 }  // namespace mrslam::decide
 

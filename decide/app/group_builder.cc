@@ -26,7 +26,7 @@ std::vector<MapGroup> BuildGroups(const std::vector<std::string>& robots,
     group.name = name;
     std::vector<PlacedGrid> placed;
     for (const std::string& r : list) {
-      group.members.push_back({r, transforms.at(r).map_to_global});
+      group.members.push_back({r, transforms.at(r).map_to_global, &own_maps.at(r)});
       placed.push_back({&own_maps.at(r), transforms.at(r).map_to_global});
       grouped.insert(r);
     }
@@ -43,7 +43,7 @@ std::vector<MapGroup> BuildGroups(const std::vector<std::string>& robots,
   }
   for (const std::string& r : robots) {
     if (grouped.count(r) || own_maps.count(r) == 0) continue;
-    groups.push_back(MapGroup{r, own_maps.at(r), {{r, Rigid2::Identity()}}});
+    groups.push_back(MapGroup{r, own_maps.at(r), {{r, Rigid2::Identity(), &own_maps.at(r)}}});
   }
   return groups;
 }

@@ -160,6 +160,18 @@ TEST_CASE("decider clears a robot's trail, so walls misplaced on it do not shut 
       CHECK((cmd == nullptr || cmd->cancel));
     }
   }
+  // Where Jade's own map has the wall too, her trail ran beside it, and it stays.
+  const OccupancyGrid own = SplitRoomWithDoor(false);
+  DeciderOptions options = FastEnd();
+  options.clear_robot_trail_m = 5.0;
+  Decider checked({"Jade"}, options);
+  for (double x = 2.5; x >= 0.5 - 1e-9; x -= 0.02) {
+    checked.ReportPose("Jade", Rigid2(x, 0.75, M_PI), 0.0);
+  }
+  checked.ReportStatus("Jade", Report(NavState::kStopped), 0.0);
+  const RoundResult round =
+      checked.Decide(0.0, {{"Jade", own, {{"Jade", Rigid2::Identity(), &own}}}});
+  CHECK(round.num_frontiers == 0);
   // The gap open, the same order comes without any trail.
   Decider open({"Jade"}, FastEnd());
   const TargetCommand first = FirstOrderOfStoppedJade(

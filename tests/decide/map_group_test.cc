@@ -89,5 +89,42 @@ TEST_CASE("robot footprints are cleared from a map, walls beside them stay") {
   CHECK(ClearFootprints(grid, {}, 0.23).cells == grid.cells);
 }
 
+TEST_CASE("a trail clears the walls its robot's own map has free, not the ones it has") {
+  GridGeometry g;
+  g.width = 60;
+  g.height = 20;
+  g.resolution = 0.05;
+  g.origin = Eigen::Vector2d(0.0, 0.0);
+  // The group's map has a teammate's wall across y = 0.5 m at x = 1.0 m; the robot's own
+  // map, whose frame is the group's shifted by 1 m in x, is free there but has a wall of its
+  // own at x = 2.0 m in the group frame.
+  OccupancyGrid group(g, kCellFree);
+  for (int y = 0; y < g.height; ++y) {
+    group.at(20, y) = kCellOccupied;
+    group.at(40, y) = kCellOccupied;
+  }
+  GridGeometry own_g = g;
+  own_g.origin = Eigen::Vector2d(-1.0, 0.0);
+  OccupancyGrid own(own_g, kCellFree);
+  for (int y = 0; y < g.height; ++y) own.at(40, y) = kCellOccupied;
+  const Rigid2 own_to_group(1.0, 0.0, 0.0);
+  // A trail along y = 0.5 m across both, in the robot's own frame.
+  std::vector<Eigen::Vector2d> trail;
+  for (double x = -0.5; x <= 1.5; x += 0.1) trail.emplace_back(x, 0.5);
+
+  OccupancyGrid cleared = group;
+  ClearTrail(trail, own_to_group, &own, 0.23, 50, &cleared);
+  CHECK(cleared.at(20, 10) == kCellFree);      // on the trail, free in its own map
+  CHECK(cleared.at(20, 0) == kCellOccupied);   // beyond the radius
+  CHECK(cleared.at(40, 10) == kCellOccupied);  // its own map has this wall
+  // Without its own map every wall on the trail goes; with no trail nothing changes.
+  cleared = group;
+  ClearTrail(trail, own_to_group, nullptr, 0.23, 50, &cleared);
+  CHECK(cleared.at(40, 10) == kCellFree);
+  cleared = group;
+  ClearTrail({}, own_to_group, &own, 0.23, 50, &cleared);
+  CHECK(cleared.cells == group.cells);
+}
+
 }  // namespace
 }  // namespace mrslam::decide
