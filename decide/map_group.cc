@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "nav/cost_map.h"
+
 namespace mrslam::decide {
 
 const GroupMember* MapGroup::Find(const std::string& robot) const {
@@ -87,22 +89,7 @@ OccupancyGrid ComposeGrids(const std::vector<PlacedGrid>& inputs, double resolut
 
 OccupancyGrid ClearFootprints(const OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points,
                               double radius) {
-  OccupancyGrid out = grid;
-  if (radius <= 0.0 || grid.empty()) return out;
-  const GridGeometry& g = grid.geometry;
-  const int reach = static_cast<int>(std::ceil(radius / g.resolution));
-  for (const Eigen::Vector2d& p : points) {
-    const Eigen::Vector2i centre = g.CellOf(p);
-    for (int dy = -reach; dy <= reach; ++dy) {
-      for (int dx = -reach; dx <= reach; ++dx) {
-        const int x = centre.x() + dx, y = centre.y() + dy;
-        if (!g.Contains(x, y) || (g.CellCenter(x, y) - p).norm() > radius) continue;
-        int8_t& cell = out.at(x, y);
-        if (cell > kCellFree) cell = kCellFree;
-      }
-    }
-  }
-  return out;
+  return nav::FreeOccupiedNear(grid, points, radius);
 }
 
 void ClearTrail(const std::vector<Eigen::Vector2d>& points, const Rigid2& own_to_grid,

@@ -161,4 +161,24 @@ void BuildCostMap(const OccupancyGrid& grid, const CostMapOptions& options,
   }
 }
 
+OccupancyGrid FreeOccupiedNear(const OccupancyGrid& grid,
+                               const std::vector<Eigen::Vector2d>& points, double radius) {
+  OccupancyGrid out = grid;
+  if (radius <= 0.0 || grid.empty()) return out;
+  const GridGeometry& g = grid.geometry;
+  const int reach = static_cast<int>(std::ceil(radius / g.resolution));
+  for (const Eigen::Vector2d& p : points) {
+    const Eigen::Vector2i centre = g.CellOf(p);
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const int x = centre.x() + dx, y = centre.y() + dy;
+        if (!g.Contains(x, y) || (g.CellCenter(x, y) - p).norm() > radius) continue;
+        int8_t& cell = out.at(x, y);
+        if (cell > kCellFree) cell = kCellFree;
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace mrslam::nav

@@ -44,6 +44,12 @@ struct CostMap {
 std::vector<float> SquaredDistanceTransform(const std::vector<uint8_t>& is_source, int width,
                                             int height);
 
+// A copy of `grid` whose occupied cells within `radius` (m) of any of `points` (in the grid's
+// frame) are free; unknown cells stay unknown. For cells a robot's disc is known to cover, or
+// to have covered, that a map holds as obstacles.
+OccupancyGrid FreeOccupiedNear(const OccupancyGrid& grid,
+                               const std::vector<Eigen::Vector2d>& points, double radius);
+
 // The same options with the robot's disc `relaxation_m` smaller (never below 0): the second
 // attempt of a planner when nothing fits the disc.
 CostMapOptions WithRelaxedClearance(const CostMapOptions& options, double relaxation_m);
