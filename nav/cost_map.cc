@@ -181,4 +181,28 @@ OccupancyGrid FreeOccupiedNear(const OccupancyGrid& grid,
   return out;
 }
 
+bool GrowToContain(const Eigen::Vector2d& point, double margin_m, OccupancyGrid* grid) {
+  const GridGeometry& g = grid->geometry;
+  const int margin = static_cast<int>(std::ceil(std::max(0.0, margin_m) / g.resolution));
+  const Eigen::Vector2i cell = g.CellOf(point);
+  const int min_x = std::min(0, cell.x() - margin), min_y = std::min(0, cell.y() - margin);
+  const int max_x = std::max(g.width - 1, cell.x() + margin);
+  const int max_y = std::max(g.height - 1, cell.y() + margin);
+  if (grid->empty() ||
+      (min_x == 0 && min_y == 0 && max_x == g.width - 1 && max_y == g.height - 1)) {
+    return false;
+  }
+  GridGeometry grown = g;
+  grown.width = max_x - min_x + 1;
+  grown.height = max_y - min_y + 1;
+  grown.origin = g.origin + g.resolution * Eigen::Vector2d(min_x, min_y);
+  OccupancyGrid out(grown, kCellUnknown);
+  for (int y = 0; y < g.height; ++y) {
+    const int8_t* row = grid->cells.data() + g.Index(0, y);
+    std::copy(row, row + g.width, out.cells.data() + grown.Index(-min_x, y - min_y));
+  }
+  *grid = std::move(out);
+  return true;
+}
+
 }  // namespace mrslam::nav

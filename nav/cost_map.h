@@ -50,6 +50,12 @@ std::vector<float> SquaredDistanceTransform(const std::vector<uint8_t>& is_sourc
 OccupancyGrid FreeOccupiedNear(const OccupancyGrid& grid,
                                const std::vector<Eigen::Vector2d>& points, double radius);
 
+// Grows `grid` with unknown cells, on its own cell lattice, until it holds `point` with
+// `margin_m` to spare; false when it held it already. A target beyond the robot's own map
+// (where only a teammate has been) is then planned to through unknown space, as targets
+// within the map are, instead of having no path at all.
+bool GrowToContain(const Eigen::Vector2d& point, double margin_m, OccupancyGrid* grid);
+
 // The same options with the robot's disc `relaxation_m` smaller (never below 0): the second
 // attempt of a planner when nothing fits the disc.
 CostMapOptions WithRelaxedClearance(const CostMapOptions& options, double relaxation_m);

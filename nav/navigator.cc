@@ -7,6 +7,12 @@
 #include "nav/map_stats.h"
 
 namespace mrslam::nav {
+namespace {
+
+// Unknown cells kept round a target beyond the map, so that the goal is not on its edge.
+constexpr double kTargetMargin = 0.5;
+
+}  // namespace
 
 const char* NavStateName(NavState state) {
   switch (state) {
@@ -55,8 +61,9 @@ void Navigator::UpdateMap(const OccupancyGrid& map) {
   map_ = map;
   has_map_ = !map_.empty();
   if (!has_map_) return;
-  BuildCostMap(map_, options_.cost_map, {}, &cost_map_);
   mapkno_ = KnownShare(map_);
+  if (target_) GrowToContain(target_->point, kTargetMargin, &map_);
+  BuildCostMap(map_, options_.cost_map, {}, &cost_map_);
   map_changed_ = true;
 }
 
@@ -98,6 +105,9 @@ void Navigator::SetTarget(int64_t id, const Eigen::Vector2d& target, double time
   blocked_since_s_ = -1.0;
   blocked_replans_ = 0;
   backup_until_s_ = -1.0;
+  if (has_map_ && GrowToContain(target, kTargetMargin, &map_)) {
+    BuildCostMap(map_, options_.cost_map, {}, &cost_map_);
+  }
 }
 
 void Navigator::CancelTarget(int64_t id) {

@@ -79,5 +79,35 @@ TEST_CASE("nav inflation treats unknown cells as passable but costly, and scan p
   CHECK_FALSE(map.IsLethal(25, 25));
 }
 
+TEST_CASE("nav a grid grows with unknown cells to hold a point beyond it", "[nav]") {
+  OccupancyGrid grid = testing::Room(20, 10, 0.05);  // 1 m x 0.5 m, origin (0, 0)
+  const OccupancyGrid before = grid;
+  CHECK_FALSE(GrowToContain({0.5, 0.25}, 0.0, &grid));
+  CHECK(grid.cells == before.cells);
+
+  REQUIRE(GrowToContain({-1.0, 2.0}, 0.5, &grid));
+  // On the same lattice, the old cells where they were, the rest unknown.
+  const Eigen::Vector2d shift = (grid.geometry.origin - before.geometry.origin) / 0.05;
+  CHECK(shift.x() == Approx(std::round(shift.x())));
+  CHECK(shift.y() == Approx(std::round(shift.y())));
+  CHECK(grid.geometry.origin.x() <= -1.5 + 1e-9);
+  CHECK(grid.geometry.origin.y() == Approx(0.0));
+  const Eigen::Vector2i top = grid.geometry.CellOf({-1.0, 2.5 - 1e-6});
+  CHECK(grid.geometry.Contains(top.x(), top.y()));
+  int moved = 0, unknown_outside = 0;
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      const Eigen::Vector2i old = before.geometry.CellOf(grid.geometry.CellCenter(x, y));
+      if (before.geometry.Contains(old.x(), old.y())) {
+        moved += grid.at(x, y) != before.at(old.x(), old.y());
+      } else {
+        unknown_outside += grid.at(x, y) != kCellUnknown;
+      }
+    }
+  }
+  CHECK(moved == 0);
+  CHECK(unknown_outside == 0);
+}
+
 }  // namespace
 }  // namespace mrslam::nav

@@ -329,6 +329,25 @@ TEST_CASE("nav navigator frees its own trail when a wall appears on it behind it
   }
 }
 
+TEST_CASE("nav navigator plans to a target beyond its map through unknown space", "[nav]") {
+  // A teammate's frontier 1.5 m past the room's open east side, where this robot's map ends.
+  OccupancyGrid map = RoomWithWall();
+  for (int y = 25; y < 35; ++y) map.at(79, y) = kCellFree;
+  Navigator nav;
+  nav.UpdateMap(map);
+  nav.SetTarget(6, {5.5, 1.5}, 0.0);
+  const Rigid2 pose(3.2, 1.5, 0.0);
+  nav.UpdatePose(pose, 0.0);
+  nav.UpdateScan(testing::ScanFromGrid(map, {pose.x(), pose.y(), 0.0}), 0.0);
+  const NavStatus status = nav.Step(0.0).status;
+  CHECK(status.state == NavState::kOperation);
+  CHECK(status.detail == "following");
+  CHECK(status.drest > 2.0);
+  // A map update keeps the target within the planning map.
+  nav.UpdateMap(map);
+  CHECK(nav.Step(0.1).status.state == NavState::kOperation);
+}
+
 TEST_CASE("nav navigator gives up after its progress timeout when held back", "[nav]") {
   const OccupancyGrid world = RoomWithWall();
   NavigatorOptions options;
