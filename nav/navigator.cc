@@ -74,13 +74,6 @@ void Navigator::UpdatePose(const Rigid2& pose, double time_s) {
   }
   pose_ = pose;
   last_pose_time_s_ = time_s;
-  if (options_.trail_length_m <= 0.0) return;
-  // Points half the clearance apart leave no gap in the freed band between them.
-  const double spacing = 0.5 * options_.trail_clearance_m;
-  if (!trail_.empty() && (trail_.back() - pose.translation()).norm() < spacing) return;
-  trail_.push_back(pose.translation());
-  const size_t max_points = static_cast<size_t>(std::ceil(options_.trail_length_m / spacing));
-  while (trail_.size() > max_points) trail_.pop_front();
 }
 
 void Navigator::UpdateScan(const std::vector<Eigen::Vector2d>& points_robot, double time_s) {
@@ -160,32 +153,19 @@ bool Navigator::Replan(double time_s, bool with_scan_obstacles) {
 std::optional<GridPath> Navigator::PlanOn(const CostMap& map,
                                           const std::vector<Eigen::Vector2d>& extra_obstacles) {
   relaxed_path_ = false;
-  trail_path_ = false;
   std::optional<GridPath> plan =
       PlanPath(map, pose_->translation(), target_->point, options_.planner);
   if (plan) {
     plan->points = SmoothPath(map, plan->points, options_.smoother);
     return plan;
   }
-  const CostMapOptions relaxed =
-      WithRelaxedClearance(options_.cost_map, std::max(0.0, options_.relaxed_clearance_m));
-  if (options_.relaxed_clearance_m > 0.0) {
-    const CostMap relaxed_map = BuildCostMap(map_, relaxed, extra_obstacles);
-    plan = PlanPath(relaxed_map, pose_->translation(), target_->point, options_.planner);
-    if (plan) {
-      plan->points = SmoothPath(relaxed_map, plan->points, options_.smoother);
-      relaxed_path_ = true;
-      return plan;
-    }
-  }
-  if (options_.trail_length_m <= 0.0 || trail_.empty()) return plan;
-  const std::vector<Eigen::Vector2d> trail(trail_.begin(), trail_.end());
-  const CostMap trail_map = BuildCostMap(FreeOccupiedNear(map_, trail, options_.trail_clearance_m),
-                                         relaxed, extra_obstacles);
-  plan = PlanPath(trail_map, pose_->translation(), target_->point, options_.planner);
+  if (!(options_.relaxed_clearance_m > 0.0)) return plan;
+  const CostMap relaxed_map = BuildCostMap(
+      map_, WithRelaxedClearance(options_.cost_map, options_.relaxed_clearance_m), extra_obstacles);
+  plan = PlanPath(relaxed_map, pose_->translation(), target_->point, options_.planner);
   if (!plan) return plan;
-  plan->points = SmoothPath(trail_map, plan->points, options_.smoother);
-  trail_path_ = true;
+  plan->points = SmoothPath(relaxed_map, plan->points, options_.smoother);
+  relaxed_path_ = true;
   return plan;
 }
 
@@ -362,7 +342,6 @@ void Navigator::FollowPath(double time_s, NavOutput* out) {
     FillStatus(NavState::kOperation,
                crawling        ? "crawling out of clutter"
                : relaxed_path_ ? "following (relaxed clearance)"
-               : trail_path_   ? "following (own trail freed)"
                                : "following",
                &out->status);
   }

@@ -3,7 +3,6 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,13 +34,6 @@ struct NavigatorOptions {
   // narrows passages the robot passes in fact. Contact is the local controller's to avoid,
   // and no progress still gives up. 0: no second attempt.
   double relaxed_clearance_m = 0.05;
-  // When that fails too, a third attempt frees the occupied cells within trail_clearance_m
-  // of the robot's own path over its last trail_length_m: its disc went there, so a wall on
-  // it appeared after it passed (a teammate seen as an obstacle, in a gap its laser has not
-  // looked at since) and would shut it in where it came in. The local controller still
-  // stops at whatever the laser sees. 0: no third attempt.
-  double trail_length_m = 0.0;
-  double trail_clearance_m = 0.23;
   // Blocked this long (no free forward arc), the robot replans with the scan's points
   // as obstacles, so that the new path goes around a robot or anything the map lacks.
   double blocked_replan_s = 1.5;
@@ -188,9 +180,7 @@ class Navigator {
   std::vector<Eigen::Vector2d> path_;
   double last_plan_time_s_ = -1e9;
   int plan_failures_ = 0;
-  bool relaxed_path_ = false;          // the path came from the relaxed-clearance attempt
-  bool trail_path_ = false;            // the path came from the attempt with the trail freed
-  std::deque<Eigen::Vector2d> trail_;  // own map frame, newest last
+  bool relaxed_path_ = false;  // the path came from the relaxed-clearance attempt
   double best_drest_ = 0.0;
   double last_progress_time_s_ = 0.0;
   double blocked_since_s_ = -1.0;

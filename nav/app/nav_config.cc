@@ -17,8 +17,6 @@ NavProcessOptions ReadNavOptions(Section& section) {
   section.OptionalPositive("progress_step", &n.progress_step_m, "m");
   section.OptionalCount("max_plan_failures", &n.max_plan_failures, 1);
   section.OptionalNonNegative("relaxed_clearance", &n.relaxed_clearance_m, "m");
-  section.OptionalNonNegative("trail_length", &n.trail_length_m, "m");
-  section.OptionalPositive("trail_clearance", &n.trail_clearance_m, "m");
   section.OptionalPositive("replan_period", &n.replan_period_s, "s");
   section.OptionalPositive("blocked_replan", &n.blocked_replan_s, "s");
   section.OptionalPositive("scan_obstacle_range", &n.scan_obstacle_range_m, "m");

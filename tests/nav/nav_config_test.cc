@@ -23,14 +23,13 @@ TEST_CASE("nav options: an empty section gives the defaults") {
   CHECK(read.navigator.goal_tolerance_m == defaults.navigator.goal_tolerance_m);
   CHECK(read.navigator.look_around_rad == defaults.navigator.look_around_rad);
   CHECK(read.self_explore_after_s == defaults.self_explore_after_s);
-  CHECK(read.navigator.trail_length_m == 0.0);
 }
 
 TEST_CASE("nav options: keys reach their fields") {
   const NavProcessOptions o = Read(
       "{max_linear: 0.5, safety_margin: 0.1, goal_tolerance: 0.4, max_plan_failures: 5,"
       " backup_time: 0, look_around: 0, self_explore_after: 8, crawl_speed: 0.05,"
-      " crawl_align: 0.1, mapped_return: 0.12, trail_length: 20, trail_clearance: 0.25}");
+      " crawl_align: 0.1, mapped_return: 0.12}");
   CHECK(o.navigator.controller.max_linear == 0.5);
   CHECK(o.navigator.cost_map.safety_margin_m == 0.1);
   CHECK(o.navigator.goal_tolerance_m == 0.4);
@@ -41,8 +40,6 @@ TEST_CASE("nav options: keys reach their fields") {
   CHECK(o.navigator.controller.crawl_linear == 0.05);
   CHECK(o.navigator.controller.crawl_align_rad == 0.1);
   CHECK(o.navigator.mapped_return_m == 0.12);
-  CHECK(o.navigator.trail_length_m == 20.0);
-  CHECK(o.navigator.trail_clearance_m == 0.25);
 }
 
 TEST_CASE("nav options: a typo or a bad value names the file and key") {

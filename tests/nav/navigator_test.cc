@@ -295,40 +295,6 @@ TEST_CASE("nav navigator plans through a door only relaxed clearance passes", "[
   }
 }
 
-TEST_CASE("nav navigator frees its own trail when a wall appears on it behind it", "[nav]") {
-  // The robot came west through the opening at the top of the wall at x = 2 m; since then
-  // its map has the opening closed (a teammate seen standing in it), with no other way back.
-  OccupancyGrid map = RoomWithWall();
-  for (int y = 0; y < 60; ++y) map.at(40, y) = kCellOccupied;
-  for (const double trail : {0.0, 0.5, 6.0}) {
-    NavigatorOptions options;
-    options.trail_length_m = trail;
-    Navigator nav(options);
-    double t = 0.0;
-    for (double x = 3.2; x >= 0.8 - 1e-9; x -= 0.05, t += 0.1) {
-      nav.UpdatePose(Rigid2(x, 2.5, M_PI), t);
-    }
-    nav.UpdateMap(map);
-    nav.SetTarget(5, {3.2, 2.5}, t);
-    const Rigid2 pose(0.8, 2.5, 0.0);
-    NavStatus status;
-    for (const double end = t + 8.0; t < end; t += 0.1) {
-      nav.UpdatePose(pose, t);
-      nav.UpdateScan(testing::ScanFromGrid(RoomWithWall(), {pose.x(), pose.y(), 0.0}), t);
-      status = nav.Step(t).status;
-      if (status.state != NavState::kPause) break;
-    }
-    INFO("trail " << trail << " m");
-    if (trail > 2.0) {
-      CHECK(status.state == NavState::kOperation);
-      CHECK(status.detail == "following (own trail freed)");
-    } else {
-      // No trail, or one too short to reach back to the wall (1.2 m away): no way out.
-      CHECK(status.outcome == TargetOutcome::kGaveUpNoPath);
-    }
-  }
-}
-
 TEST_CASE("nav navigator plans to a target beyond its map through unknown space", "[nav]") {
   // A teammate's frontier 1.5 m past the room's open east side, where this robot's map ends.
   OccupancyGrid map = RoomWithWall();
