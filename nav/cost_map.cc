@@ -182,24 +182,30 @@ OccupancyGrid FreeOccupiedNear(const OccupancyGrid& grid,
 }
 
 bool GrowToContain(const Eigen::Vector2d& point, double margin_m, OccupancyGrid* grid) {
+  if (grid->empty()) return false;
   const GridGeometry& g = grid->geometry;
-  const int margin = static_cast<int>(std::ceil(std::max(0.0, margin_m) / g.resolution));
-  const Eigen::Vector2i cell = g.CellOf(point);
-  const int min_x = std::min(0, cell.x() - margin), min_y = std::min(0, cell.y() - margin);
-  const int max_x = std::max(g.width - 1, cell.x() + margin);
-  const int max_y = std::max(g.height - 1, cell.y() + margin);
-  if (grid->empty() ||
-      (min_x == 0 && min_y == 0 && max_x == g.width - 1 && max_y == g.height - 1)) {
+  // In cells, as doubles: a point absurdly far (a corrupt target) must not overflow an int.
+  const double margin = std::ceil(std::max(0.0, margin_m) / g.resolution);
+  const Eigen::Vector2d local = (point - g.origin) / g.resolution;
+  const double min_x = std::min(0.0, std::floor(local.x()) - margin);
+  const double min_y = std::min(0.0, std::floor(local.y()) - margin);
+  const double max_x = std::max(g.width - 1.0, std::floor(local.x()) + margin);
+  const double max_y = std::max(g.height - 1.0, std::floor(local.y()) + margin);
+  if (min_x == 0.0 && min_y == 0.0 && max_x == g.width - 1.0 && max_y == g.height - 1.0) {
     return false;
   }
+  // Beyond this the target is not planned to (no path), rather than the memory exhausted.
+  constexpr double kMaxCells = 1e8;
+  if ((max_x - min_x + 1.0) * (max_y - min_y + 1.0) > kMaxCells) return false;
   GridGeometry grown = g;
-  grown.width = max_x - min_x + 1;
-  grown.height = max_y - min_y + 1;
+  grown.width = static_cast<int>(max_x - min_x) + 1;
+  grown.height = static_cast<int>(max_y - min_y) + 1;
   grown.origin = g.origin + g.resolution * Eigen::Vector2d(min_x, min_y);
+  const int shift_x = static_cast<int>(-min_x), shift_y = static_cast<int>(-min_y);
   OccupancyGrid out(grown, kCellUnknown);
   for (int y = 0; y < g.height; ++y) {
     const int8_t* row = grid->cells.data() + g.Index(0, y);
-    std::copy(row, row + g.width, out.cells.data() + grown.Index(-min_x, y - min_y));
+    std::copy(row, row + g.width, out.cells.data() + grown.Index(shift_x, y + shift_y));
   }
   *grid = std::move(out);
   return true;

@@ -53,7 +53,8 @@ OccupancyGrid FreeOccupiedNear(const OccupancyGrid& grid,
 // Grows `grid` with unknown cells, on its own cell lattice, until it holds `point` with
 // `margin_m` to spare; false when it held it already. A target beyond the robot's own map
 // (where only a teammate has been) is then planned to through unknown space, as targets
-// within the map are, instead of having no path at all.
+// within the map are, instead of having no path at all. A point so far that the grid would
+// pass 10^8 cells is not grown to (false).
 bool GrowToContain(const Eigen::Vector2d& point, double margin_m, OccupancyGrid* grid);
 
 // The same options with the robot's disc `relaxation_m` smaller (never below 0): the second

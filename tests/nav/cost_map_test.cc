@@ -107,6 +107,11 @@ TEST_CASE("nav a grid grows with unknown cells to hold a point beyond it", "[nav
   }
   CHECK(moved == 0);
   CHECK(unknown_outside == 0);
+
+  // A target absurdly far away, as a corrupt message could carry, leaves the grid as it is.
+  const OccupancyGrid grown = grid;
+  CHECK_FALSE(GrowToContain({1e12, -1e12}, 0.5, &grid));
+  CHECK(grid.cells == grown.cells);
 }
 
 }  // namespace
