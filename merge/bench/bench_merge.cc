@@ -518,6 +518,7 @@ void Evaluate(const mrslam::merge::MapMatcher& matcher, const BenchPair& pair, b
         r.candidates, r.similarity, r.inliers, r.wall_agreement, err, err_deg, r.cpu_ms,
         pair.positive ? (correct ? "ok" : (r.accepted ? "WRONG" : ""))
                       : (r.accepted ? "FALSE" : ""));
+    if (!r.accepted) std::printf("         %s\n", r.detail.c_str());
   }
 }
 
