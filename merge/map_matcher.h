@@ -44,14 +44,15 @@ struct MergeResult {
   int distinguishing_walls = -1;
   // Walls of B that land in A's free space, away from A's walls (-1: not checked).
   int conflicting_walls = -1;
-  // The stage whose estimate this is: "paper" (or the matcher's name), "fallback" or "dense".
+  // The stage whose estimate this is: "paper" (or the matcher's name), "fallback", "dense"
+  // or "drift".
   std::string stage;
   double confidence = 0.0;  // feature baseline only
   double time_ms = 0.0;     // the estimation alone, wall clock
   double cpu_ms = 0.0;      // the same, CPU time of the calling thread
   // Paper matcher only: CPU ms of detection, description, candidates, RANSAC, verification,
-  // of the fallback stage and of the dense stage (0 when they did not run).
-  double stage_ms[7] = {0, 0, 0, 0, 0, 0, 0};
+  // of the fallback, the dense and the drift stage (0 when they did not run).
+  double stage_ms[8] = {0, 0, 0, 0, 0, 0, 0, 0};
 };
 
 // CPU time of the calling thread in ms (wall time misleads on a shared machine).

@@ -83,7 +83,7 @@ void PrintJson(const merge::MergeResult& r, const Report& report) {
   j["stage_cpu_ms"] = {{"detect", r.stage_ms[0]},     {"describe", r.stage_ms[1]},
                        {"candidates", r.stage_ms[2]}, {"ransac", r.stage_ms[3]},
                        {"verify", r.stage_ms[4]},     {"fallback", r.stage_ms[5]},
-                       {"dense", r.stage_ms[6]}};
+                       {"dense", r.stage_ms[6]},      {"drift", r.stage_ms[7]}};
   if (!r.accepted) j["reason"] = report.reason;
   std::cout << j.dump() << std::endl;
 }

@@ -215,6 +215,43 @@ WallCheck CheckWalls(const std::vector<float>& wx, const std::vector<float>& wy,
   return check;
 }
 
+// Like CheckWalls, but a wall's tolerance grows with its distance from the anchor, the centroid
+// of the walls that agree rigidly: two maps of one floor drift apart with the path between
+// their parts, so a correct transform fits where it was pinned and less well far from there.
+WallCheck CheckWallsWithDrift(const std::vector<float>& wx, const std::vector<float>& wy,
+                              const ClassifiedGrid& to, const DistanceField& to_distance,
+                              const Pose& pose, double tolerance, double drift_per_cell,
+                              double max_tolerance) {
+  double sum_x = 0.0, sum_y = 0.0;
+  int anchored = 0;
+  for (size_t i = 0; i < wx.size(); ++i) {
+    const int x = RoundToInt(pose.X(wx[i], wy[i]));
+    const int y = RoundToInt(pose.Y(wx[i], wy[i]));
+    if (to.AtOr(x, y) == kClassUnknown || to_distance.At(x, y) > tolerance) continue;
+    sum_x += x;
+    sum_y += y;
+    ++anchored;
+  }
+  if (drift_per_cell <= 0.0 || anchored == 0) {
+    return CheckWalls(wx, wy, to, to_distance, pose, tolerance);
+  }
+  const double anchor_x = sum_x / anchored, anchor_y = sum_y / anchored;
+  WallCheck check;
+  for (size_t i = 0; i < wx.size(); ++i) {
+    const int x = RoundToInt(pose.X(wx[i], wy[i]));
+    const int y = RoundToInt(pose.Y(wx[i], wy[i]));
+    if (to.AtOr(x, y) == kClassUnknown) continue;
+    const double allowed = std::min(
+        max_tolerance, tolerance + drift_per_cell * std::hypot(x - anchor_x, y - anchor_y));
+    if (to_distance.At(x, y) <= allowed) {
+      ++check.agreeing;
+    } else {
+      ++check.conflicting;
+    }
+  }
+  return check;
+}
+
 // The least loss of net support when the transform is shifted (in A's frame) by each of the
 // options' distances along 8 directions, scaled back to every wall.
 int DistinguishingWalls(const std::vector<float>& wx, const std::vector<float>& wy,
@@ -367,10 +404,13 @@ class PairJudge {
       WallCells(b, &wall_bx_, &wall_by_);
       dist_a_ = DistanceField(a, kDistanceCap);
     }
+    const OverlapConsistencyOptions& co = options.consistency;
+    const int check_cap = static_cast<int>(
+        std::ceil(co.drift_per_cell > 0.0 ? co.max_wall_tolerance : co.wall_tolerance));
+    if (co.enabled && co.drift_per_cell > 0.0) check_dist_a_ = DistanceField(a, check_cap);
     if (options.consistency.enabled && options.consistency.symmetric) {
       WallCells(a, &wall_ax_, &wall_ay_);
-      dist_b_ = DistanceField(
-          b, std::max(1, static_cast<int>(std::ceil(options.consistency.wall_tolerance))));
+      dist_b_ = DistanceField(b, std::max(1, check_cap));
     }
     check_bx_ = wall_bx_;
     check_by_ = wall_by_;
@@ -423,7 +463,10 @@ class PairJudge {
   // The overlap-consistency check: walls of each map against the other's.
   void JudgeConsistency(const Pose& pose, MergeResult* r) const {
     const OverlapConsistencyOptions& co = options_.consistency;
-    const WallCheck ab = CheckWalls(check_bx_, check_by_, a_, dist_a_, pose, co.wall_tolerance);
+    const DistanceField& check_a = co.drift_per_cell > 0.0 ? check_dist_a_ : dist_a_;
+    const WallCheck ab =
+        CheckWallsWithDrift(check_bx_, check_by_, a_, check_a, pose, co.wall_tolerance,
+                            co.drift_per_cell, co.max_wall_tolerance);
     WallCheck check = ab;
     r->wall_agreement = ab.Agreement();
     r->conflicting_walls = ab.conflicting;
@@ -432,7 +475,8 @@ class PairJudge {
       const Pose inverse =
           Pose::FromAngle(-pose.theta, -inv.X(pose.tx, pose.ty), -inv.Y(pose.tx, pose.ty));
       const WallCheck ba =
-          CheckWalls(check_ax_, check_ay_, b_, dist_b_, inverse, co.wall_tolerance);
+          CheckWallsWithDrift(check_ax_, check_ay_, b_, dist_b_, inverse, co.wall_tolerance,
+                              co.drift_per_cell, co.max_wall_tolerance);
       if (ba.Agreement() < r->wall_agreement) {
         r->wall_agreement = ba.Agreement();
         check = ba;
@@ -479,6 +523,7 @@ class PairJudge {
   std::vector<float> wall_bx_, wall_by_, wall_ax_, wall_ay_;
   std::vector<float> check_bx_, check_by_, check_ax_, check_ay_;  // the walls checked
   DistanceField dist_a_, dist_b_;
+  DistanceField check_dist_a_;  // capped at the largest tolerance, when it grows with drift
 };
 
 // The mean of the samples' cells (0, 0 when there are none).

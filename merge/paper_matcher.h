@@ -39,7 +39,11 @@ struct OverlapConsistencyOptions {
   // score about 0.55-0.6, which the earlier 0.6 let through now and then.
   double min_wall_agreement = 0.8;
   int min_agreeing_walls = 60;  // agreeing wall cells
-  bool symmetric = true;        // check A's walls in B too
+  // A wall's tolerance grows by this many cells per cell of distance from where the walls
+  // agree rigidly, up to max_wall_tolerance: maps that drifted apart (0 keeps it rigid).
+  double drift_per_cell = 0.0;
+  double max_wall_tolerance = 10.0;  // cells
+  bool symmetric = true;             // check A's walls in B too
   // Fallback stage: only walls on long straight walls are checked, so that furniture moved
   // between two mappings of a floor does not count against a correct transform.
   bool structural_walls_only = false;

@@ -20,15 +20,21 @@ struct StagedMatcherOptions {
   SpectrumSearchOptions dense;
   int dense_search_cells = 3;     // local search about each guess, in cells either way
   double dense_search_deg = 1.0;  // and in degrees either way
+  // Last, where every stage above rejects, the first stage again with a wall tolerance that
+  // grows with the distance from where the walls agree: maps whose SLAM drifted apart.
+  bool drift_enabled = true;
+  PaperMatcherOptions drift = DefaultDrift();
 
   // The first stage's options, with more RANSAC hypotheses, each verified on the structural
   // walls only, so that moved furniture and clutter do not reject a correct transform.
   static PaperMatcherOptions DefaultFallback();
+  // The first stage's options with OverlapConsistencyOptions::drift_per_cell set.
+  static PaperMatcherOptions DefaultDrift();
 };
 
 // The paper's pipeline first; where it rejects the pair, a fallback stage whose verification
 // tolerates moved furniture. MergeResult::stage names the stage whose result is returned, and
-// stage_ms[5] and [6] hold the fallback's and the dense stage's CPU ms.
+// stage_ms[5], [6] and [7] hold the fallback's, the dense and the drift stage's CPU ms.
 class StagedMatcher : public MapMatcher {
  public:
   explicit StagedMatcher(const StagedMatcherOptions& options = StagedMatcherOptions(),
@@ -43,6 +49,7 @@ class StagedMatcher : public MapMatcher {
   PaperMatcher first_;
   PaperMatcher fallback_;
   SpectrumSearch dense_;
+  PaperMatcher drift_;
 
   MergeResult Dense(const OccupancyGrid& a, const OccupancyGrid& b) const;
 };

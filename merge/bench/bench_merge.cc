@@ -454,7 +454,7 @@ struct MethodStats {
   std::string method;
   std::map<std::string, GroupStats> groups;  // "tuning", "validation", "mixed", "real ..."
   std::vector<double> ms_1024, wall, wall_1024;
-  std::vector<double> stages_1024[7];
+  std::vector<double> stages_1024[8];
   std::vector<double> best_1024;
   int positives_1024 = 0, correct_1024 = 0;
   std::map<std::string, int> reasons;
@@ -492,7 +492,7 @@ void Evaluate(const mrslam::merge::MapMatcher& matcher, const BenchPair& pair, b
     double best = r.cpu_ms;
     for (int k = 1; k < repeats; ++k) best = std::min(best, matcher.Match(pair.a, pair.b).cpu_ms);
     stats->best_1024.push_back(best);
-    for (int k = 0; k < 7; ++k) stats->stages_1024[k].push_back(r.stage_ms[k]);
+    for (int k = 0; k < 8; ++k) stats->stages_1024[k].push_back(r.stage_ms[k]);
   }
   (big ? stats->wall_1024 : stats->wall).push_back(r.time_ms);
   if (!r.accepted) ++stats->reasons[mrslam::merge::RejectReasonName(r.reason)];
@@ -662,8 +662,9 @@ struct BenchConfig {
 void AddOptions(CLI::App* app, BenchConfig* c) {
   app->add_option("--maps-dir", c->maps_dir,
                   "folder of map folders (default $MRSLAM_DATA_DIR/maps, else ../shared/maps)");
-  app->add_option("--methods", c->methods,
-                  "comma-separated: paper,paper-first,paper-fallback,paper-exact,akaze,orb");
+  app->add_option(
+      "--methods", c->methods,
+      "comma-separated: paper,paper-first,paper-fallback,paper-rigid,paper-exact,akaze,orb");
   app->add_option("--pairs", c->pairs_per_cell, "positive pairs per map and overlap");
   app->add_option("--negatives", c->negatives_per_map, "non-overlapping pairs per map");
   app->add_option("--window", c->window, "window size in cells");
@@ -697,6 +698,10 @@ void AddPaperOptions(CLI::App* app, mrslam::merge::PaperMatcherOptions* t) {
   app->add_option("--per-corner", t->max_candidates_per_corner, "paper: candidates per corner");
   app->add_option("--min-agree", t->consistency.min_wall_agreement, "paper: wall agreement");
   app->add_option("--min-walls", t->consistency.min_agreeing_walls, "paper: agreeing walls");
+  app->add_option("--drift", t->consistency.drift_per_cell,
+                  "paper: wall tolerance growth per cell from the anchor");
+  app->add_option("--max-tolerance", t->consistency.max_wall_tolerance,
+                  "paper: largest wall tolerance (cells)");
   app->add_option("--iterations", t->ransac.iterations, "paper: RANSAC iterations");
   app->add_option("--hypotheses", t->ransac.hypotheses, "paper: hypotheses");
 }
@@ -717,12 +722,15 @@ bool CreateMatchers(const BenchConfig& c,
   std::string token;
   while (std::getline(ss, token, ',')) {
     try {
-      if (token == "paper" || token == "paper-first" || token == "paper-fallback") {
-        // paper-first: the first stage alone; paper-fallback: without the dense stage.
+      if (token == "paper" || token == "paper-first" || token == "paper-fallback" ||
+          token == "paper-rigid") {
+        // paper-first: the first stage alone; paper-fallback: without the dense and drift
+        // stages; paper-rigid: without the drift stage.
         mrslam::merge::StagedMatcherOptions staged;
         staged.first = c.tuned;
         staged.fallback_enabled = token != "paper-first";
-        staged.dense_enabled = token == "paper";
+        staged.dense_enabled = token == "paper" || token == "paper-rigid";
+        staged.drift_enabled = token == "paper";
         matchers->push_back(std::make_unique<mrslam::merge::StagedMatcher>(staged, token));
       } else {
         matchers->push_back(mrslam::merge::CreateMatcher(token));
@@ -902,10 +910,10 @@ void PrintTimings(const std::vector<MethodStats>& stats, int repeats_1024) {
     if (s.method.rfind("paper", 0) != 0 || s.stages_1024[0].empty()) continue;
     std::printf(
         "\n%s stages at 1024x1024 (median CPU ms): detect %.1f, describe %.1f, "
-        "candidates %.1f, RANSAC %.1f, verify %.1f, fallback %.1f, dense %.1f",
+        "candidates %.1f, RANSAC %.1f, verify %.1f, fallback %.1f, dense %.1f, drift %.1f",
         s.method.c_str(), Median(s.stages_1024[0]), Median(s.stages_1024[1]),
         Median(s.stages_1024[2]), Median(s.stages_1024[3]), Median(s.stages_1024[4]),
-        Median(s.stages_1024[5]), Median(s.stages_1024[6]));
+        Median(s.stages_1024[5]), Median(s.stages_1024[6]), Median(s.stages_1024[7]));
   }
   std::printf("\nmedian over the 1024x1024 pairs of each pair's best of %d runs (CPU ms):",
               repeats_1024);

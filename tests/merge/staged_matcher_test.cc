@@ -40,6 +40,25 @@ OccupancyGrid WithFurniture(OccupancyGrid map, int boxes, uint64_t seed) {
   return map;
 }
 
+constexpr double kStretch = 0.08;
+constexpr double kBend = 2e-4;
+
+// The map as a drifted SLAM run draws it: stretched along x by `stretch` and bent (y moving
+// by `bend` cells per cell squared of x), both about column `about_x`, nearest neighbour.
+OccupancyGrid Drifted(const OccupancyGrid& map, double stretch, double bend, double about_x) {
+  OccupancyGrid out(map.geometry);
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      const double u = x - about_x;
+      const double sx = about_x + u / (1.0 + stretch);
+      const double sy = y - bend * u * u;
+      out.at(x, y) =
+          map.ValueOr(static_cast<int>(std::lround(sx)), static_cast<int>(std::lround(sy)));
+    }
+  }
+  return out;
+}
+
 TEST_CASE("staged matcher with its fallback off is the first stage alone") {
   if (testing::TestMapsMissing()) return;
   const OccupancyGrid map = LoadTestMap("gdc3_offices");
@@ -115,6 +134,33 @@ TEST_CASE("staged matcher rejects windows of two different buildings, fallback i
   CHECK(r.stage == "paper");   // a rejection reports the first stage's reasons
   CHECK(r.stage_ms[5] > 0.0);  // after the fallback ran
   CHECK(r.stage_ms[6] > 0.0);  // and the dense stage
+  CHECK(r.stage_ms[7] > 0.0);  // and the drift stage
+}
+
+TEST_CASE("the drift stage accepts a pair that drifted apart, which the rigid stages reject") {
+  if (testing::TestMapsMissing()) return;
+  const OccupancyGrid map = LoadTestMap("gdc3_offices");
+  const double theta = GENERATE(17.0, 107.0, 211.0);
+  // B's window starts at column 220: its overlap with A is columns 220-420 of the map.
+  const KnownPair pair =
+      MakeKnownPair(map, Drifted(map, kStretch, kBend, 320.0), Radians(theta), 2.5, -1.5);
+  StagedMatcherOptions rigid;
+  rigid.drift_enabled = false;
+  const MergeResult without = StagedMatcher(rigid).Match(pair.a, pair.b);
+  INFO("theta " << theta << ": rigid stages " << RejectReasonName(without.reason) << " "
+                << without.detail);
+  REQUIRE_FALSE(without.accepted);
+  const MergeResult r = StagedMatcher().Match(pair.a, pair.b);
+  INFO("staged: " << RejectReasonName(r.reason) << " " << r.detail);
+  REQUIRE(r.accepted);
+  CHECK(r.stage == "drift");
+  CHECK(r.stage_ms[7] > 0.0);
+  // The drift moves the overlap's cells by up to 9 cells; at its middle, where it moves none,
+  // the estimate must put B within a quarter metre of where the truth does.
+  const Eigen::Vector2d middle(320.0, 210.0);
+  const Eigen::Vector2d in_b = pair.truth.inverse() * middle;
+  CHECK((r.cells_b_to_a * in_b - middle).norm() <= 5.0);
+  CHECK(AngleErrorDeg(r.cells_b_to_a, pair.truth) <= 2.0);
 }
 
 TEST_CASE("the dense stage finds a known transform where corners give no hypothesis") {
