@@ -263,7 +263,7 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
   for (const int v : w->views) {
     if (input->robots[v].state != NavState::kFailure) seeds.push_back(input->robots[v].position);
   }
-  w->grid = ClearFootprints(group.grid, seeds, options_.clear_robot_footprint_m);
+  w->grid = nav::FreeOccupiedNear(group.grid, seeds, options_.clear_robot_footprint_m);
   for (const GroupWork::Trail& trail : w->trails) {
     ClearTrail(trail.points, trail.member->map_to_group, trail.member->own_map,
                options_.clear_robot_footprint_m, options_.frontiers.occupied_threshold, &w->grid);

@@ -87,36 +87,22 @@ OccupancyGrid ComposeGrids(const std::vector<PlacedGrid>& inputs, double resolut
   return out;
 }
 
-OccupancyGrid ClearFootprints(const OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points,
-                              double radius) {
-  return nav::FreeOccupiedNear(grid, points, radius);
-}
-
 void ClearTrail(const std::vector<Eigen::Vector2d>& points, const Rigid2& own_to_grid,
                 const OccupancyGrid* own_map, double radius, int occupied_threshold,
                 OccupancyGrid* grid) {
-  if (radius <= 0.0 || grid->empty()) return;
   const GridGeometry& g = grid->geometry;
   const Rigid2 grid_to_own = own_to_grid.inverse();
-  const int reach = static_cast<int>(std::ceil(radius / g.resolution));
-  const auto free_in_own_map = [&](const Eigen::Vector2d& p) {
-    if (own_map == nullptr) return true;
-    const Eigen::Vector2i c = own_map->geometry.CellOf(grid_to_own * p);
-    if (!own_map->geometry.Contains(c.x(), c.y())) return false;
-    const int8_t v = own_map->at(c.x(), c.y());
-    return v >= kCellFree && v < occupied_threshold;
-  };
+  nav::MayFreeCell free_in_own_map;
+  if (own_map != nullptr) {
+    free_in_own_map = [&](int x, int y) {
+      const Eigen::Vector2i c = own_map->geometry.CellOf(grid_to_own * g.CellCenter(x, y));
+      if (!own_map->geometry.Contains(c.x(), c.y())) return false;
+      const int8_t v = own_map->at(c.x(), c.y());
+      return v >= kCellFree && v < occupied_threshold;
+    };
+  }
   for (const Eigen::Vector2d& own_point : points) {
-    const Eigen::Vector2d p = own_to_grid * own_point;
-    const Eigen::Vector2i centre = g.CellOf(p);
-    for (int dy = -reach; dy <= reach; ++dy) {
-      for (int dx = -reach; dx <= reach; ++dx) {
-        const int x = centre.x() + dx, y = centre.y() + dy;
-        if (!g.Contains(x, y) || grid->at(x, y) <= kCellFree) continue;
-        const Eigen::Vector2d c = g.CellCenter(x, y);
-        if ((c - p).norm() <= radius && free_in_own_map(c)) grid->at(x, y) = kCellFree;
-      }
-    }
+    nav::FreeOccupiedNear(own_to_grid * own_point, radius, free_in_own_map, grid);
   }
 }
 

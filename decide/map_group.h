@@ -49,11 +49,6 @@ struct PlacedGrid {
 OccupancyGrid ComposeGrids(const std::vector<PlacedGrid>& inputs, double resolution,
                            int occupied_threshold = 50);
 
-// A copy of `grid` whose occupied cells within `radius` (m) of any of `points` (in the grid's
-// frame) are free: the robots' own discs, which other robots' maps hold as obstacles.
-OccupancyGrid ClearFootprints(const OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points,
-                              double radius);
-
 // Frees the occupied cells of `grid` within `radius` of a robot's trail (`points` in its own
 // map frame, `own_to_grid` into the grid's), where the robot's own map (when given) has the
 // cell free: its disc went there, so the wall is a teammate's, misplaced, and where its own

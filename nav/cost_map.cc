@@ -161,23 +161,26 @@ void BuildCostMap(const OccupancyGrid& grid, const CostMapOptions& options,
   }
 }
 
+void FreeOccupiedNear(const Eigen::Vector2d& centre, double radius, const MayFreeCell& may_free,
+                      OccupancyGrid* grid) {
+  if (radius <= 0.0 || grid->empty()) return;
+  const GridGeometry& g = grid->geometry;
+  const int reach = static_cast<int>(std::ceil(radius / g.resolution));
+  const Eigen::Vector2i c = g.CellOf(centre);
+  for (int y = c.y() - reach; y <= c.y() + reach; ++y) {
+    for (int x = c.x() - reach; x <= c.x() + reach; ++x) {
+      if (!g.Contains(x, y)) continue;
+      int8_t& cell = grid->at(x, y);
+      if (cell <= kCellFree || (g.CellCenter(x, y) - centre).norm() > radius) continue;
+      if (!may_free || may_free(x, y)) cell = kCellFree;
+    }
+  }
+}
+
 OccupancyGrid FreeOccupiedNear(const OccupancyGrid& grid,
                                const std::vector<Eigen::Vector2d>& points, double radius) {
   OccupancyGrid out = grid;
-  if (radius <= 0.0 || grid.empty()) return out;
-  const GridGeometry& g = grid.geometry;
-  const int reach = static_cast<int>(std::ceil(radius / g.resolution));
-  for (const Eigen::Vector2d& p : points) {
-    const Eigen::Vector2i centre = g.CellOf(p);
-    for (int dy = -reach; dy <= reach; ++dy) {
-      for (int dx = -reach; dx <= reach; ++dx) {
-        const int x = centre.x() + dx, y = centre.y() + dy;
-        if (!g.Contains(x, y) || (g.CellCenter(x, y) - p).norm() > radius) continue;
-        int8_t& cell = out.at(x, y);
-        if (cell > kCellFree) cell = kCellFree;
-      }
-    }
-  }
+  for (const Eigen::Vector2d& p : points) FreeOccupiedNear(p, radius, nullptr, &out);
   return out;
 }
 

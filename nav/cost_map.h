@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "common/occupancy_grid.h"
@@ -44,9 +45,15 @@ struct CostMap {
 std::vector<float> SquaredDistanceTransform(const std::vector<uint8_t>& is_source, int width,
                                             int height);
 
-// A copy of `grid` whose occupied cells within `radius` (m) of any of `points` (in the grid's
-// frame) are free; unknown cells stay unknown. For cells a robot's disc is known to cover, or
-// to have covered, that a map holds as obstacles.
+// Whether FreeOccupiedNear may free the occupied cell (x, y); empty: every one.
+using MayFreeCell = std::function<bool(int x, int y)>;
+
+// Frees the occupied cells of *grid within `radius` (m) of `centre` (in the grid's frame) that
+// `may_free` allows; unknown cells stay unknown. For cells a robot's disc is known to cover,
+// or to have covered, that a map holds as obstacles.
+void FreeOccupiedNear(const Eigen::Vector2d& centre, double radius, const MayFreeCell& may_free,
+                      OccupancyGrid* grid);
+// A copy of `grid` with the occupied cells within `radius` of any of `points` freed.
 OccupancyGrid FreeOccupiedNear(const OccupancyGrid& grid,
                                const std::vector<Eigen::Vector2d>& points, double radius);
 

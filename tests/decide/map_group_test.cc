@@ -59,36 +59,6 @@ TEST_CASE("group grids compose through the members' transforms", "[decide]") {
   CHECK(both.at(cell.x(), cell.y()) == kCellOccupied);
 }
 
-TEST_CASE("robot footprints are cleared from a map, walls beside them stay") {
-  GridGeometry g;
-  g.width = 40;
-  g.height = 20;
-  g.resolution = 0.05;
-  g.origin = Eigen::Vector2d(-1.0, -0.5);
-  OccupancyGrid grid(g, kCellFree);
-  // Another robot's disc mapped as an obstacle around (0, 0), and a wall at x = 0.5 m.
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width; ++x) {
-      const Eigen::Vector2d c = g.CellCenter(x, y);
-      if (c.norm() < 0.18 || std::abs(c.x() - 0.5) < 0.03) grid.at(x, y) = kCellOccupied;
-    }
-  }
-  grid.at(0, 0) = kCellUnknown;
-  const OccupancyGrid cleared = ClearFootprints(grid, {Eigen::Vector2d(0.0, 0.0)}, 0.23);
-  int disc = 0, wall = 0;
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width; ++x) {
-      const Eigen::Vector2d c = g.CellCenter(x, y);
-      if (c.norm() < 0.18) disc += cleared.at(x, y) == kCellOccupied;
-      if (std::abs(c.x() - 0.5) < 0.03) wall += cleared.at(x, y) != kCellOccupied;
-    }
-  }
-  CHECK(disc == 0);
-  CHECK(wall == 0);
-  CHECK(cleared.at(0, 0) == kCellUnknown);  // unknown stays unknown
-  CHECK(ClearFootprints(grid, {}, 0.23).cells == grid.cells);
-}
-
 TEST_CASE("a trail clears the walls its robot's own map has free, not the ones it has") {
   GridGeometry g;
   g.width = 60;

@@ -79,6 +79,60 @@ TEST_CASE("nav inflation treats unknown cells as passable but costly, and scan p
   CHECK_FALSE(map.IsLethal(25, 25));
 }
 
+TEST_CASE("nav robot footprints are cleared from a map, walls beside them stay", "[nav]") {
+  GridGeometry g;
+  g.width = 40;
+  g.height = 20;
+  g.resolution = 0.05;
+  g.origin = Eigen::Vector2d(-1.0, -0.5);
+  OccupancyGrid grid(g, kCellFree);
+  // Another robot's disc mapped as an obstacle around (0, 0), and a wall at x = 0.5 m.
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      const Eigen::Vector2d c = g.CellCenter(x, y);
+      if (c.norm() < 0.18 || std::abs(c.x() - 0.5) < 0.03) grid.at(x, y) = kCellOccupied;
+    }
+  }
+  grid.at(0, 0) = kCellUnknown;
+  const OccupancyGrid cleared = FreeOccupiedNear(grid, {Eigen::Vector2d(0.0, 0.0)}, 0.23);
+  int disc = 0, wall = 0;
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      const Eigen::Vector2d c = g.CellCenter(x, y);
+      if (c.norm() < 0.18) disc += cleared.at(x, y) == kCellOccupied;
+      if (std::abs(c.x() - 0.5) < 0.03) wall += cleared.at(x, y) != kCellOccupied;
+    }
+  }
+  CHECK(disc == 0);
+  CHECK(wall == 0);
+  CHECK(cleared.at(0, 0) == kCellUnknown);  // unknown stays unknown
+  CHECK(FreeOccupiedNear(grid, {}, 0.23).cells == grid.cells);
+}
+
+TEST_CASE("nav a cell filter keeps the occupied cells it does not let go", "[nav]") {
+  GridGeometry g;
+  g.width = g.height = 21;
+  g.resolution = 0.05;
+  OccupancyGrid grid(g, kCellOccupied);
+  const Eigen::Vector2d centre = g.CellCenter(10, 10);
+  const MayFreeCell left_of_centre = [](int x, int) { return x < 10; };
+  FreeOccupiedNear(centre, 0.23, left_of_centre, &grid);
+  int wrong = 0;
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      const bool near = (g.CellCenter(x, y) - centre).norm() <= 0.23;
+      wrong += (grid.at(x, y) == kCellFree) != (near && x < 10);
+    }
+  }
+  CHECK(wrong == 0);
+  CHECK(grid.at(9, 10) == kCellFree);
+  CHECK(grid.at(10, 10) == kCellOccupied);
+  // Without a filter the rest of the disc goes too.
+  FreeOccupiedNear(centre, 0.23, nullptr, &grid);
+  CHECK(grid.at(10, 10) == kCellFree);
+  CHECK(grid.at(15, 10) == kCellOccupied);  // 0.25 m: beyond the radius
+}
+
 TEST_CASE("nav a grid grows with unknown cells to hold a point beyond it", "[nav]") {
   OccupancyGrid grid = testing::Room(20, 10, 0.05);  // 1 m x 0.5 m, origin (0, 0)
   const OccupancyGrid before = grid;
