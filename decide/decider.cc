@@ -109,7 +109,7 @@ struct Decider::GroupWork {
   bool relaxed = false;  // cost_map has relaxed clearance already: no frontier fitted the disc
   std::vector<uint8_t> reached;  // cells the disc search reached; only with narrow_view_range
   struct Trail {
-    std::vector<Eigen::Vector2d> points;  // the robot's own map frame
+    const std::deque<Eigen::Vector2d>* points;  // own map frame; the record's, unchanged in a round
     const GroupMember* member;
   };
   std::vector<Trail> trails;                     // the live robots'
@@ -181,15 +181,15 @@ std::vector<Decider::GroupWork> Decider::BuildViews(double time_s,
       if (it == records_.end()) continue;
       RobotRecord& record = it->second;
       if (!record.pose) continue;
-      const RobotView view = ViewOf(group, member, &record, time_s);
+      RobotView view = ViewOf(group, member, &record, time_s);
       if (view.state != NavState::kFailure) {
         ++summary->live_robots_with_maps;
         if (!record.trail.empty()) {
-          w.trails.push_back({{record.trail.begin(), record.trail.end()}, &member});
+          w.trails.push_back({&record.trail, &member});
         }
       }
       w.views.push_back(static_cast<int>(input->robots.size()));
-      input->robots.push_back(view);
+      input->robots.push_back(std::move(view));
       view_robot->push_back(member.robot);
     }
     work.push_back(std::move(w));
@@ -265,7 +265,7 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
   }
   w->grid = nav::FreeOccupiedNear(group.grid, seeds, options_.clear_robot_footprint_m);
   for (const GroupWork::Trail& trail : w->trails) {
-    ClearTrail(trail.points, trail.member->map_to_group, trail.member->own_map,
+    ClearTrail(*trail.points, trail.member->map_to_group, trail.member->own_map,
                options_.clear_robot_footprint_m, options_.frontiers.occupied_threshold, &w->grid);
   }
   const OccupancyGrid& grid = w->grid;

@@ -187,7 +187,7 @@ std::vector<Frontier> FindFrontiers(const OccupancyGrid& grid,
   std::vector<uint8_t> reached;
   const std::vector<int> frontier_cells =
       ReachedFrontierCells(&search, seeds, &is_frontier, &reached);
-  if (reached_cells) *reached_cells = reached;
+  if (reached_cells) *reached_cells = std::move(reached);
 
   // 8-connected clusters, seeded by the reached frontier cells. A cluster grows through every
   // frontier cell next to it, reached or not (a door's cells next to its jambs are too close

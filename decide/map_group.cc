@@ -87,7 +87,7 @@ OccupancyGrid ComposeGrids(const std::vector<PlacedGrid>& inputs, double resolut
   return out;
 }
 
-void ClearTrail(const std::vector<Eigen::Vector2d>& points, const Rigid2& own_to_grid,
+void ClearTrail(const std::deque<Eigen::Vector2d>& points, const Rigid2& own_to_grid,
                 const OccupancyGrid* own_map, double radius, int occupied_threshold,
                 OccupancyGrid* grid) {
   const GridGeometry& g = grid->geometry;

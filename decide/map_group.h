@@ -2,6 +2,7 @@
 #define MRSLAM_DECIDE_MAP_GROUP_H_
 
 #include <Eigen/Core>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,7 @@ OccupancyGrid ComposeGrids(const std::vector<PlacedGrid>& inputs, double resolut
 // map frame, `own_to_grid` into the grid's), where the robot's own map (when given) has the
 // cell free: its disc went there, so the wall is a teammate's, misplaced, and where its own
 // map has a wall the trail ran beside it.
-void ClearTrail(const std::vector<Eigen::Vector2d>& points, const Rigid2& own_to_grid,
+void ClearTrail(const std::deque<Eigen::Vector2d>& points, const Rigid2& own_to_grid,
                 const OccupancyGrid* own_map, double radius, int occupied_threshold,
                 OccupancyGrid* grid);
 

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <deque>
 
 #include "tests/nav/test_grids.h"
 
@@ -79,7 +80,7 @@ TEST_CASE("a trail clears the walls its robot's own map has free, not the ones i
   for (int y = 0; y < g.height; ++y) own.at(40, y) = kCellOccupied;
   const Rigid2 own_to_group(1.0, 0.0, 0.0);
   // A trail along y = 0.5 m across both, in the robot's own frame.
-  std::vector<Eigen::Vector2d> trail;
+  std::deque<Eigen::Vector2d> trail;
   for (double x = -0.5; x <= 1.5; x += 0.1) trail.emplace_back(x, 0.5);
 
   OccupancyGrid cleared = group;
