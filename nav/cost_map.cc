@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <utility>
 
 namespace mrslam::nav {
 namespace {
@@ -81,6 +83,52 @@ struct CostMapScratch {
 CostMapScratch& ThreadScratch() {
   thread_local CostMapScratch scratch;
   return scratch;
+}
+
+// How GrowToContain grows a grid: the new geometry, and where the old cells land in it.
+struct Growth {
+  GridGeometry geometry;
+  int shift_x, shift_y;
+};
+
+// The growth `grid` needs to hold `point` with `margin_m` to spare; none when it holds it
+// already, is empty, or would pass 10^8 cells.
+std::optional<Growth> GrowthToContain(const OccupancyGrid& grid, const Eigen::Vector2d& point,
+                                      double margin_m) {
+  if (grid.empty()) return std::nullopt;
+  const GridGeometry& g = grid.geometry;
+  // In cells, as doubles: a point absurdly far (a corrupt target) must not overflow an int.
+  const double margin = std::ceil(std::max(0.0, margin_m) / g.resolution);
+  const Eigen::Vector2d local = (point - g.origin) / g.resolution;
+  const double min_x = std::min(0.0, std::floor(local.x()) - margin);
+  const double min_y = std::min(0.0, std::floor(local.y()) - margin);
+  const double max_x = std::max(g.width - 1.0, std::floor(local.x()) + margin);
+  const double max_y = std::max(g.height - 1.0, std::floor(local.y()) + margin);
+  if (min_x == 0.0 && min_y == 0.0 && max_x == g.width - 1.0 && max_y == g.height - 1.0) {
+    return std::nullopt;
+  }
+  // Beyond this the target is not planned to (no path), rather than the memory exhausted.
+  constexpr double kMaxCells = 1e8;
+  if ((max_x - min_x + 1.0) * (max_y - min_y + 1.0) > kMaxCells) return std::nullopt;
+  Growth growth{g, static_cast<int>(-min_x), static_cast<int>(-min_y)};
+  growth.geometry.width = static_cast<int>(max_x - min_x) + 1;
+  growth.geometry.height = static_cast<int>(max_y - min_y) + 1;
+  growth.geometry.origin = g.origin + g.resolution * Eigen::Vector2d(min_x, min_y);
+  return growth;
+}
+
+// Writes `grid` grown by `growth`, unknown round its cells, into *out (not `grid`), reusing
+// out's storage.
+void PlaceGrown(const OccupancyGrid& grid, const Growth& growth, OccupancyGrid* out) {
+  const GridGeometry& g = grid.geometry;
+  const GridGeometry& grown = growth.geometry;
+  out->geometry = grown;
+  out->cells.assign(grown.NumCells(), kCellUnknown);
+  for (int y = 0; y < g.height; ++y) {
+    const int8_t* row = grid.cells.data() + g.Index(0, y);
+    std::copy(row, row + g.width,
+              out->cells.data() + grown.Index(growth.shift_x, y + growth.shift_y));
+  }
 }
 
 }  // namespace
@@ -185,32 +233,23 @@ OccupancyGrid FreeOccupiedNear(const OccupancyGrid& grid,
 }
 
 bool GrowToContain(const Eigen::Vector2d& point, double margin_m, OccupancyGrid* grid) {
-  if (grid->empty()) return false;
-  const GridGeometry& g = grid->geometry;
-  // In cells, as doubles: a point absurdly far (a corrupt target) must not overflow an int.
-  const double margin = std::ceil(std::max(0.0, margin_m) / g.resolution);
-  const Eigen::Vector2d local = (point - g.origin) / g.resolution;
-  const double min_x = std::min(0.0, std::floor(local.x()) - margin);
-  const double min_y = std::min(0.0, std::floor(local.y()) - margin);
-  const double max_x = std::max(g.width - 1.0, std::floor(local.x()) + margin);
-  const double max_y = std::max(g.height - 1.0, std::floor(local.y()) + margin);
-  if (min_x == 0.0 && min_y == 0.0 && max_x == g.width - 1.0 && max_y == g.height - 1.0) {
+  const std::optional<Growth> growth = GrowthToContain(*grid, point, margin_m);
+  if (!growth) return false;
+  OccupancyGrid out;
+  PlaceGrown(*grid, *growth, &out);
+  *grid = std::move(out);
+  return true;
+}
+
+bool GrowToContain(const OccupancyGrid& grid, const Eigen::Vector2d& point, double margin_m,
+                   OccupancyGrid* out) {
+  if (out == &grid) return GrowToContain(point, margin_m, out);
+  const std::optional<Growth> growth = GrowthToContain(grid, point, margin_m);
+  if (!growth) {
+    *out = grid;
     return false;
   }
-  // Beyond this the target is not planned to (no path), rather than the memory exhausted.
-  constexpr double kMaxCells = 1e8;
-  if ((max_x - min_x + 1.0) * (max_y - min_y + 1.0) > kMaxCells) return false;
-  GridGeometry grown = g;
-  grown.width = static_cast<int>(max_x - min_x) + 1;
-  grown.height = static_cast<int>(max_y - min_y) + 1;
-  grown.origin = g.origin + g.resolution * Eigen::Vector2d(min_x, min_y);
-  const int shift_x = static_cast<int>(-min_x), shift_y = static_cast<int>(-min_y);
-  OccupancyGrid out(grown, kCellUnknown);
-  for (int y = 0; y < g.height; ++y) {
-    const int8_t* row = grid->cells.data() + g.Index(0, y);
-    std::copy(row, row + g.width, out.cells.data() + grown.Index(shift_x, y + shift_y));
-  }
-  *grid = std::move(out);
+  PlaceGrown(grid, *growth, out);
   return true;
 }
 

@@ -63,6 +63,10 @@ OccupancyGrid FreeOccupiedNear(const OccupancyGrid& grid,
 // within the map are, instead of having no path at all. A point so far that the grid would
 // pass 10^8 cells is not grown to (false).
 bool GrowToContain(const Eigen::Vector2d& point, double margin_m, OccupancyGrid* grid);
+// The same from `grid` into *out, which gets `grid` as it is when it does not grow: one copy
+// for a caller that would copy the grid before growing it (a navigator taking a new map).
+bool GrowToContain(const OccupancyGrid& grid, const Eigen::Vector2d& point, double margin_m,
+                   OccupancyGrid* out);
 
 // The same options with the robot's disc `relaxation_m` smaller (never below 0): the second
 // attempt of a planner when nothing fits the disc.

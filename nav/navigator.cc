@@ -58,11 +58,18 @@ Navigator::Navigator(const NavigatorOptions& options)
 }
 
 void Navigator::UpdateMap(const OccupancyGrid& map) {
-  map_ = map;
-  has_map_ = !map_.empty();
-  if (!has_map_) return;
-  mapkno_ = KnownShare(map_);
-  if (target_) GrowToContain(target_->point, kTargetMargin, &map_);
+  has_map_ = !map.empty();
+  if (!has_map_) {
+    map_ = map;
+    return;
+  }
+  mapkno_ = KnownShare(map);
+  // Grown straight from `map`: growing a copy of it would copy the cells twice.
+  if (target_) {
+    GrowToContain(map, target_->point, kTargetMargin, &map_);
+  } else {
+    map_ = map;
+  }
   BuildCostMap(map_, options_.cost_map, {}, &cost_map_);
   map_changed_ = true;
 }

@@ -168,5 +168,21 @@ TEST_CASE("nav a grid grows with unknown cells to hold a point beyond it", "[nav
   CHECK(grid.cells == grown.cells);
 }
 
+TEST_CASE("nav a grid grown into another is the grid grown in place", "[nav]") {
+  const OccupancyGrid room = testing::Room(20, 10, 0.05);
+  OccupancyGrid in_place = room;
+  REQUIRE(GrowToContain({-1.0, 2.0}, 0.5, &in_place));
+  OccupancyGrid out = testing::Room(3, 3, 0.05);  // old contents, to be replaced
+  REQUIRE(GrowToContain(room, {-1.0, 2.0}, 0.5, &out));
+  CHECK(out.geometry.origin == in_place.geometry.origin);
+  CHECK(out.width() == in_place.width());
+  CHECK(out.height() == in_place.height());
+  CHECK(out.cells == in_place.cells);
+  // Not grown, it is a plain copy.
+  CHECK_FALSE(GrowToContain(room, {0.5, 0.25}, 0.0, &out));
+  CHECK(out.geometry.origin == room.geometry.origin);
+  CHECK(out.cells == room.cells);
+}
+
 }  // namespace
 }  // namespace mrslam::nav
