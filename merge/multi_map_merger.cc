@@ -53,6 +53,24 @@ MapGroup Join(const MapGroup& a, const MapGroup& b, const Rigid2& frame_b_to_a,
   return joined;
 }
 
+// Group b's frame -> group a's, through a held transform of one member of each; false when
+// no such pair holds. Two single robots are their own pair, which the decision already saw.
+bool JoinThroughMembers(const MapGroup& a, const MapGroup& b, const HeldPairTransform& held,
+                        Rigid2* frame_b_to_a, std::string* through) {
+  if (!held || (a.members.size() == 1 && b.members.size() == 1)) return false;
+  for (const std::string& member_a : a.members) {
+    for (const std::string& member_b : b.members) {
+      Rigid2 b_to_a;
+      if (!held(member_a, member_b, &b_to_a)) continue;
+      *frame_b_to_a =
+          a.member_to_group.at(member_a) * b_to_a * b.member_to_group.at(member_b).inverse();
+      *through = member_a + " + " + member_b;
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 MultiMapMerger::MultiMapMerger(const MapMatcher& matcher, const FusionOptions& fusion)
@@ -63,8 +81,8 @@ MultiMapMerger::MultiMapMerger(const MapMatcher& matcher, const FusionOptions& f
 MultiMapMerger::MultiMapMerger(const MapMatcher& matcher, const MultiMapMergerOptions& options)
     : matcher_(matcher), options_(options) {}
 
-MultiMergeResult MultiMapMerger::Merge(std::vector<NamedGrid> maps,
-                                       const PairDecision& decision) const {
+MultiMergeResult MultiMapMerger::Merge(std::vector<NamedGrid> maps, const PairDecision& decision,
+                                       const HeldPairTransform& held) const {
   std::sort(maps.begin(), maps.end(),
             [](const NamedGrid& x, const NamedGrid& y) { return x.name < y.name; });
   MultiMergeResult out;
@@ -94,6 +112,10 @@ MultiMergeResult MultiMapMerger::Merge(std::vector<NamedGrid> maps,
       } else {
         attempt.merged = attempt.estimate.result.accepted;
         attempt.frame_b_to_a = attempt.estimate.frame_b_to_a;
+      }
+      if (!attempt.merged) {
+        attempt.merged = JoinThroughMembers(groups[i], groups[j], held, &attempt.frame_b_to_a,
+                                            &attempt.through_pair);
       }
       out.attempts.push_back(attempt);
       if (!attempt.merged) {

@@ -36,6 +36,8 @@ struct PairAttempt {
   FrameEstimate estimate;
   bool merged = false;  // the pair was merged (the estimate, or a held transform)
   Rigid2 frame_b_to_a;  // the transform used when merged
+  // When the groups were joined through a held transform of two of their members ("A + B").
+  std::string through_pair;
 };
 
 struct MultiMergeResult {
@@ -49,6 +51,13 @@ struct MultiMergeResult {
 using PairDecision = std::function<bool(const std::string& map_a, const std::string& map_b,
                                         const OccupancyGrid& grid_a, const OccupancyGrid& grid_b,
                                         const FrameEstimate& estimate, Rigid2* frame_b_to_a)>;
+
+// A held transform between two robots' own maps (robot B's frame -> robot A's), when the
+// caller keeps one that still holds. A group that the matcher cannot merge with another as a
+// whole is joined through it: a robot merged with another before either joined a larger
+// group must not be lost because its map no longer matches the fused map at once.
+using HeldPairTransform =
+    std::function<bool(const std::string& robot_a, const std::string& robot_b, Rigid2* b_to_a)>;
 
 struct MultiMapMergerOptions {
   FusionOptions fusion;
@@ -65,8 +74,8 @@ class MultiMapMerger {
  public:
   MultiMapMerger(const MapMatcher& matcher, const FusionOptions& fusion = FusionOptions());
   MultiMapMerger(const MapMatcher& matcher, const MultiMapMergerOptions& options);
-  MultiMergeResult Merge(std::vector<NamedGrid> maps,
-                         const PairDecision& decision = PairDecision()) const;
+  MultiMergeResult Merge(std::vector<NamedGrid> maps, const PairDecision& decision = PairDecision(),
+                         const HeldPairTransform& held = HeldPairTransform()) const;
 
  private:
   const MapMatcher& matcher_;

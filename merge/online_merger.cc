@@ -115,7 +115,11 @@ OnlineMergeOutput OnlineMerger::Step(int64_t utime) {
   MultiMapMergerOptions merger;
   merger.fusion = options_.fusion;
   merger.largest_overlap_first = options_.largest_overlap_first;
-  MultiMergeResult result = MultiMapMerger(*matcher_, merger).Merge(named, decision);
+  const HeldPairTransform held = [this, utime, &out](const std::string& a, const std::string& b,
+                                                     Rigid2* b_to_a) {
+    return HeldRobotTransform(utime, a, b, b_to_a, &out.revoked);
+  };
+  MultiMergeResult result = MultiMapMerger(*matcher_, merger).Merge(named, decision, held);
   out.attempts = std::move(result.attempts);
   PlaceRobots(result.groups, utime, &out);
   return out;
@@ -179,6 +183,25 @@ bool OnlineMerger::RecheckHeldTransform(int64_t utime, const std::string& pair_n
   h.Revoke();
   revoked->push_back(pair_name + ": " + why);
   return false;
+}
+
+bool OnlineMerger::HeldRobotTransform(int64_t utime, const std::string& robot_a,
+                                      const std::string& robot_b, Rigid2* b_to_a,
+                                      std::vector<std::string>* revoked) {
+  const bool in_order = robot_a < robot_b;
+  const auto key = in_order ? std::make_pair(robot_a, robot_b) : std::make_pair(robot_b, robot_a);
+  const auto pair = pairs_.find(key);
+  if (pair == pairs_.end() || !pair->second.hysteresis.has_transform()) return false;
+  const auto first = maps_.find(key.first), second = maps_.find(key.second);
+  if (first == maps_.end() || second == maps_.end()) return false;
+  // No newer estimate of this pair exists: its robots are matched as parts of groups now.
+  if (!RecheckHeldTransform(utime, key.first + " + " + key.second, first->second, second->second,
+                            FrameEstimate(), &pair->second, revoked)) {
+    return false;
+  }
+  const Rigid2& held = pair->second.hysteresis.transform();
+  *b_to_a = in_order ? held : held.inverse();
+  return true;
 }
 
 void OnlineMerger::PlaceRobots(const std::vector<MapGroup>& groups, int64_t utime,

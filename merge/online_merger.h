@@ -138,6 +138,11 @@ class OnlineMerger {
                             const OccupancyGrid& grid_a, const OccupancyGrid& grid_b,
                             const FrameEstimate& estimate, PairState* pair,
                             std::vector<std::string>* revoked);
+  // A held transform of two robots' own maps, re-verified on their current maps as
+  // RecheckHeldTransform does: how a robot joins a group that it was merged with through one
+  // of its members before that member joined the group.
+  bool HeldRobotTransform(int64_t utime, const std::string& robot_a, const std::string& robot_b,
+                          Rigid2* b_to_a, std::vector<std::string>* revoked);
   // One placement per robot in robot order, the global group and its map.
   void PlaceRobots(const std::vector<MapGroup>& groups, int64_t utime, OnlineMergeOutput* out);
   // The figures and acceptance time of a robot in the global map; joined_by is the attempt

@@ -110,9 +110,13 @@ class MergeProcess {
       node_->Publish(lcmio::kMergeAttemptChannel, &msg);
       if (a.merged && !logged_[a.map_a + "|" + a.map_b]) {
         logged_[a.map_a + "|" + a.map_b] = true;
-        std::cerr << "merge: t=" << out.utime * 1e-6 << " merged " << a.map_a << " + " << a.map_b
-                  << " (similarity " << r.similarity << ", walls agree " << r.wall_agreement << ", "
-                  << r.inliers << " inliers, " << r.time_ms << " ms)\n";
+        std::cerr << "merge: t=" << out.utime * 1e-6 << " merged " << a.map_a << " + " << a.map_b;
+        if (!a.through_pair.empty()) {
+          std::cerr << " through the held transform of " << a.through_pair << "\n";
+        } else {
+          std::cerr << " (similarity " << r.similarity << ", walls agree " << r.wall_agreement
+                    << ", " << r.inliers << " inliers, " << r.time_ms << " ms)\n";
+        }
       }
     }
   }

@@ -104,6 +104,42 @@ TEST_CASE("Algorithm 1 asks the pair decision, which can refuse a merge") {
   CHECK(MultiMapMerger(matcher).Merge({}).groups.empty());
 }
 
+TEST_CASE("a group that does not match as a whole joins through its members' held transform") {
+  if (testing::TestMapsMissing()) return;
+  const ThreeMaps three = MakeThreeMaps();
+  const PaperMatcher matcher;
+  // A transform of R3's frame into R2's, held from an earlier round (here, the truth).
+  const Rigid2 r3_to_r2 = three.frame_to_source.at("R2").inverse() * three.frame_to_source.at("R3");
+  // The decision refuses every pair that involves a group: only single robots match.
+  const PairDecision singles_only = [](const std::string& a, const std::string& b,
+                                       const OccupancyGrid&, const OccupancyGrid&,
+                                       const FrameEstimate& e, Rigid2* t) {
+    *t = e.frame_b_to_a;
+    return e.result.accepted && a.find('_') == std::string::npos &&
+           b.find('_') == std::string::npos;
+  };
+  std::vector<std::pair<std::string, std::string>> asked;
+  const HeldPairTransform held = [&](const std::string& a, const std::string& b, Rigid2* b_to_a) {
+    asked.emplace_back(a, b);
+    if (a == "R3" && b == "R2") *b_to_a = r3_to_r2.inverse();
+    return a == "R3" && b == "R2";
+  };
+  const MultiMergeResult without = MultiMapMerger(matcher).Merge(three.maps, singles_only);
+  CHECK(without.groups.size() == 2);  // R1_R3 and R2
+  const MultiMergeResult result = MultiMapMerger(matcher).Merge(three.maps, singles_only, held);
+  REQUIRE(result.groups.size() == 1);
+  REQUIRE(result.attempts.size() == 3);
+  CHECK(result.attempts[2].map_a == "R1_R3");
+  CHECK(result.attempts[2].through_pair == "R3 + R2");
+  // Single robots are never asked for: their own pair was the decision's.
+  CHECK(asked == std::vector<std::pair<std::string, std::string>>{{"R1", "R2"}, {"R3", "R2"}});
+  const Rigid2 source_to_r1 = three.frame_to_source.at("R1").inverse();
+  const Rigid2 truth = source_to_r1 * three.frame_to_source.at("R2");
+  const Rigid2& got = result.groups.front().member_to_group.at("R2");
+  CHECK((got.translation() - truth.translation()).norm() < 0.1);
+  CHECK(std::fabs(NormalizeAngle(got.angle() - truth.angle())) < 0.5 * M_PI / 180.0);
+}
+
 }  // namespace
 }  // namespace merge
 }  // namespace mrslam
