@@ -26,6 +26,9 @@ void ReadVerification(Section s, PaperMatcherOptions* o) {
   Section consistency = s.Nested("consistency");
   consistency.OptionalNumberIn("min_wall_agreement", &o->consistency.min_wall_agreement, 0.0, 1.0,
                                "");
+  consistency.OptionalNumberIn("drift_per_cell", &o->consistency.drift_per_cell, 0.0, 1.0, "");
+  consistency.OptionalNonNegative("max_wall_tolerance", &o->consistency.max_wall_tolerance,
+                                  "cells");
   consistency.RejectUnknownKeys();
   s.RejectUnknownKeys();
 }

@@ -19,7 +19,8 @@ struct MergeProcessOptions {
 //   min_changed_cells, min_known_area_m2, revoke_after_failures, largest_overlap_first
 //   hysteresis            {same_distance, same_angle_deg, confirmations_to_replace,
 //                          improvement, confirmations_to_accept}
-//   verification          {accept_similarity, consistency: {min_wall_agreement}}
+//   verification          {accept_similarity, consistency: {min_wall_agreement,
+//                          drift_per_cell, max_wall_tolerance}}
 //   fusion                {occupied_log_odds, free_log_odds}
 // Throws InputError naming the file and key on a bad value or an unknown key (a typo).
 MergeProcessOptions ReadMergeOptions(Section& section);

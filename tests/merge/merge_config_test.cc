@@ -34,7 +34,8 @@ TEST_CASE("merge options: every key reaches its field") {
       " min_known_area_m2: 4, revoke_after_failures: 3, largest_overlap_first: true,"
       " hysteresis: {same_distance: 0.3, same_angle_deg: 3, confirmations_to_replace: 4,"
       " improvement: 0.02, confirmations_to_accept: 1},"
-      " verification: {accept_similarity: 0.85, consistency: {min_wall_agreement: 0.7}},"
+      " verification: {accept_similarity: 0.85, consistency: {min_wall_agreement: 0.7,"
+      " drift_per_cell: 0.02, max_wall_tolerance: 8}},"
       " fusion: {occupied_log_odds: 1.0, free_log_odds: -0.4}}");
   CHECK(o.merger.method == "akaze");
   CHECK(o.merger.period_s == 3.0);
@@ -50,6 +51,8 @@ TEST_CASE("merge options: every key reaches its field") {
   CHECK(o.merger.hysteresis.confirmations_to_accept == 1);
   CHECK(o.merger.verification.accept_similarity == 0.85);
   CHECK(o.merger.verification.consistency.min_wall_agreement == 0.7);
+  CHECK(o.merger.verification.consistency.drift_per_cell == 0.02);
+  CHECK(o.merger.verification.consistency.max_wall_tolerance == 8.0);
   CHECK(o.merger.fusion.occupied_log_odds == 1.0);
   CHECK(o.merger.fusion.free_log_odds == -0.4);
 }
@@ -66,6 +69,8 @@ TEST_CASE("merge options: a typo or a bad value names the file and key") {
   names("{hysteresis: {confirmations: 2}}", "merge.hysteresis.confirmations");
   names("{verification: {consistency: {min_wall_agreement: 2}}}",
         "merge.verification.consistency.min_wall_agreement");
+  names("{verification: {consistency: {drift_per_cell: -0.1}}}",
+        "merge.verification.consistency.drift_per_cell");
 }
 
 }  // namespace
