@@ -222,6 +222,7 @@ WallCheck CheckWallsWithDrift(const std::vector<float>& wx, const std::vector<fl
                               const ClassifiedGrid& to, const DistanceField& to_distance,
                               const Pose& pose, double tolerance, double drift_per_cell,
                               double max_tolerance) {
+  if (drift_per_cell <= 0.0) return CheckWalls(wx, wy, to, to_distance, pose, tolerance);
   double sum_x = 0.0, sum_y = 0.0;
   int anchored = 0;
   for (size_t i = 0; i < wx.size(); ++i) {
@@ -232,9 +233,7 @@ WallCheck CheckWallsWithDrift(const std::vector<float>& wx, const std::vector<fl
     sum_y += y;
     ++anchored;
   }
-  if (drift_per_cell <= 0.0 || anchored == 0) {
-    return CheckWalls(wx, wy, to, to_distance, pose, tolerance);
-  }
+  if (anchored == 0) return CheckWalls(wx, wy, to, to_distance, pose, tolerance);
   const double anchor_x = sum_x / anchored, anchor_y = sum_y / anchored;
   WallCheck check;
   for (size_t i = 0; i < wx.size(); ++i) {
