@@ -181,6 +181,27 @@ void WriteFrontiersLeft(const nlohmann::json& report, std::ostream& md) {
   md << "\n";
 }
 
+// Where the reachable area was left unknown: the largest pieces, and coverage_map.png.
+void WriteCoverageMissed(const nlohmann::json& report, const std::string& dir, std::ostream& md) {
+  const nlohmann::json missed = report.value("coverage_missed", nlohmann::json::object());
+  if (!missed.is_object() || !missed.contains("area_m2")) return;
+  md << "## Reachable area left unknown\n\n"
+     << Number(Field(missed, "area_m2"), 1, " m²") << " in " << missed.value("regions", 0)
+     << " piece(s), red in coverage_map.png (known reachable area green, frontiers left ringed "
+        "in blue).\n\n";
+  if (std::filesystem::exists(std::filesystem::path(dir) / "coverage_map.png")) {
+    md << "![coverage map](coverage_map.png)\n\n";
+  }
+  const nlohmann::json largest = missed.value("largest", nlohmann::json::array());
+  if (largest.empty()) return;
+  md << "| area | world x, y (centroid) |\n|---|---|\n";
+  for (const auto& r : largest) {
+    md << "| " << Number(Field(r, "area_m2"), 2, " m²") << " | " << Number(Field(r, "world_x"), 2)
+       << ", " << Number(Field(r, "world_y"), 2) << " |\n";
+  }
+  md << "\n";
+}
+
 void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   namespace fs = std::filesystem;
   const bool have_plot = WriteCoveragePlot(report, (fs::path(dir) / "coverage.png").string());
@@ -223,6 +244,7 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   WriteRobotTable(report, md);
   md << "\n";
   WriteFrontiersLeft(report, md);
+  WriteCoverageMissed(report, dir, md);
   if (have_plot) md << "## Coverage over time\n\n![coverage](coverage.png)\n\n";
   WriteCpuTable(report, md);
   WriteLockstepTable(report, md);

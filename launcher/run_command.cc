@@ -746,6 +746,7 @@ nlohmann::json BuildReport(const RunArgs& args, const RunPlan& plan, const RunOu
   report["coverage_connected_free"] = heard.value("coverage_connected_free", nlohmann::json());
   report["reconstruction_error_m"] = heard.value("reconstruction_error_m", nlohmann::json(nullptr));
   report["coverage_series"] = heard.value("coverage_series", nlohmann::json::array());
+  report["coverage_missed"] = heard.value("coverage_missed", nlohmann::json(nullptr));
   report["wall_time_s"] = outcome.wall_time;
   report["realtime_factor"] = outcome.wall_time > 0 ? sim_time / outcome.wall_time : 0.0;
   report["merge"] = heard["merge"];
@@ -805,8 +806,9 @@ void PrintRunHeader(const RunPlan& plan, std::ostream& out) {
       << std::flush;
 }
 
-// Writes the maps, the trajectories, report.json, and report.md with coverage.csv and
-// coverage.png. Returns false, having named the file, when one of them cannot be written.
+// Writes the maps, the trajectories, report.json, coverage_map.png, and report.md with
+// coverage.csv and coverage.png. Returns false, having named the file, when one of them cannot be
+// written.
 bool WriteRunOutputs(const RunPlan& plan, const RunMonitor& monitor, const nlohmann::json& report,
                      const std::string& report_path) {
   try {
@@ -818,6 +820,7 @@ bool WriteRunOutputs(const RunPlan& plan, const RunMonitor& monitor, const nlohm
     std::ofstream out(report_path);
     out << std::setw(2) << report << "\n";
     if (!out.flush()) throw std::runtime_error("cannot write " + report_path);
+    monitor.WriteCoverageMap((fs::path(plan.out_dir) / "coverage_map.png").string());
     WriteMarkdownReport(report, plan.out_dir);
   } catch (const std::exception& e) {
     std::cerr << "mrslam run: " << e.what() << "\n";

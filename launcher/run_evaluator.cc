@@ -1,5 +1,6 @@
 #include "launcher/run_evaluator.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <opencv2/imgproc.hpp>
@@ -44,10 +45,10 @@ std::vector<Eigen::Vector2d> ConnectedFreeCells(const OccupancyGrid& floor_plan,
   return centres;
 }
 
-// Centres of nav::ReachableFreeArea's cells, on the plan as the simulator sees it.
-std::vector<Eigen::Vector2d> DiscReachableCells(const OccupancyGrid& floor_plan,
-                                                const std::vector<Eigen::Vector2d>& starts,
-                                                const RunEvaluatorOptions& options) {
+// Indices of nav::ReachableFreeArea's cells, on the plan as the simulator sees it.
+std::vector<int> DiscReachableCells(const OccupancyGrid& floor_plan,
+                                    const std::vector<Eigen::Vector2d>& starts,
+                                    const RunEvaluatorOptions& options) {
   OccupancyGrid as_simulated = floor_plan;
   for (int8_t& v : as_simulated.cells) {
     if (v < 0) {
@@ -56,14 +57,11 @@ std::vector<Eigen::Vector2d> DiscReachableCells(const OccupancyGrid& floor_plan,
   }
   const std::vector<uint8_t> reachable =
       nav::ReachableFreeArea(as_simulated, options.robot_radius_m, starts, options.reachable_rim_m);
-  const GridGeometry& g = floor_plan.geometry;
-  std::vector<Eigen::Vector2d> centres;
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width; ++x) {
-      if (reachable[g.Index(x, y)]) centres.push_back(g.CellCenter(x, y));
-    }
+  std::vector<int> indices;
+  for (size_t i = 0; i < reachable.size(); ++i) {
+    if (reachable[i]) indices.push_back(static_cast<int>(i));
   }
-  return centres;
+  return indices;
 }
 
 }  // namespace
@@ -72,9 +70,12 @@ RunEvaluator::RunEvaluator(const OccupancyGrid& floor_plan,
                            const std::vector<Eigen::Vector2d>& starts,
                            const RunEvaluatorOptions& options)
     : geometry_(floor_plan.geometry),
-      reachable_(DiscReachableCells(floor_plan, starts, options)),
+      reachable_index_(DiscReachableCells(floor_plan, starts, options)),
       connected_free_(ConnectedFreeCells(floor_plan, starts)) {
   const int w = geometry_.width, h = geometry_.height;
+  reachable_.reserve(reachable_index_.size());
+  for (const int i : reachable_index_) reachable_.push_back(geometry_.CellCenter(i % w, i / w));
+  wall_.resize(geometry_.NumCells());
   // Distance to the nearest wall cell (a wall is occupied, or unknown when that is a wall).
   cv::Mat not_wall(h, w, CV_8UC1);
   for (int y = 0; y < h; ++y) {
@@ -82,6 +83,7 @@ RunEvaluator::RunEvaluator(const OccupancyGrid& floor_plan,
       const int8_t v = floor_plan.at(x, y);
       const bool wall = v >= 50 || (options.unknown_is_wall && v < 0);
       not_wall.at<uint8_t>(y, x) = wall ? 0 : 255;
+      wall_[geometry_.Index(x, y)] = wall ? 1 : 0;
     }
   }
   cv::Mat distance;
@@ -144,6 +146,63 @@ double RunEvaluator::KnownShare(const std::vector<Eigen::Vector2d>& points,
   size_t known = 0;
   for (const Eigen::Vector2d& point : points) known += lookup.KnownByAny(point) ? 1 : 0;
   return static_cast<double>(known) / points.size();
+}
+
+std::vector<uint8_t> RunEvaluator::ReachableKnown(const std::vector<PlacedGrid>& maps) const {
+  const PlacedMapLookup lookup(maps);
+  std::vector<uint8_t> state(geometry_.NumCells(), 0);
+  for (size_t k = 0; k < reachable_.size(); ++k) {
+    state[reachable_index_[k]] = lookup.KnownByAny(reachable_[k]) ? 1 : 2;
+  }
+  return state;
+}
+
+std::vector<MissedRegion> RunEvaluator::MissedRegions(const std::vector<PlacedGrid>& maps) const {
+  const std::vector<uint8_t> state = ReachableKnown(maps);
+  cv::Mat missed(geometry_.height, geometry_.width, CV_8UC1);
+  for (int y = 0; y < geometry_.height; ++y) {
+    for (int x = 0; x < geometry_.width; ++x) {
+      missed.at<uint8_t>(y, x) = state[geometry_.Index(x, y)] == 2 ? 255 : 0;
+    }
+  }
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(missed, labels, stats, centroids, 8, CV_32S);
+  const double r = geometry_.resolution;
+  std::vector<MissedRegion> regions;
+  for (int label = 1; label < count; ++label) {  // label 0 is everything else
+    MissedRegion region;
+    region.area_m2 = stats.at<int>(label, cv::CC_STAT_AREA) * r * r;
+    region.centroid = geometry_.origin + r * Eigen::Vector2d(centroids.at<double>(label, 0) + 0.5,
+                                                             centroids.at<double>(label, 1) + 0.5);
+    const int left = stats.at<int>(label, cv::CC_STAT_LEFT);
+    const int top = stats.at<int>(label, cv::CC_STAT_TOP);
+    region.min_corner = geometry_.origin + r * Eigen::Vector2d(left, top);
+    region.max_corner =
+        region.min_corner + r * Eigen::Vector2d(stats.at<int>(label, cv::CC_STAT_WIDTH),
+                                                stats.at<int>(label, cv::CC_STAT_HEIGHT));
+    regions.push_back(region);
+  }
+  std::stable_sort(
+      regions.begin(), regions.end(),
+      [](const MissedRegion& a, const MissedRegion& b) { return a.area_m2 > b.area_m2; });
+  return regions;
+}
+
+cv::Mat RunEvaluator::CoverageImage(const std::vector<PlacedGrid>& maps) const {
+  const std::vector<uint8_t> state = ReachableKnown(maps);
+  const int h = geometry_.height;
+  cv::Mat image(h, geometry_.width, CV_8UC3);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < geometry_.width; ++x) {
+      const size_t i = geometry_.Index(x, y);
+      cv::Vec3b colour(255, 255, 255);                       // BGR: not reachable
+      if (wall_[i]) colour = cv::Vec3b(0, 0, 0);             // a wall
+      if (state[i] == 1) colour = cv::Vec3b(170, 225, 170);  // reachable, known
+      if (state[i] == 2) colour = cv::Vec3b(40, 40, 230);    // reachable, unknown
+      image.at<cv::Vec3b>(h - 1 - y, x) = colour;            // row 0 is the plan's north edge
+    }
+  }
+  return image;
 }
 
 std::vector<double> RunEvaluator::OverlapWithOthers(const std::vector<PlacedGrid>& maps) const {

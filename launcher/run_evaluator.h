@@ -1,6 +1,7 @@
 #ifndef MRSLAM_LAUNCHER_RUN_EVALUATOR_H_
 #define MRSLAM_LAUNCHER_RUN_EVALUATOR_H_
 
+#include <opencv2/core.hpp>
 #include <vector>
 
 #include "common/occupancy_grid.h"
@@ -25,6 +26,15 @@ struct RunEvaluatorOptions {
   double reachable_rim_m = 1.5;
 };
 
+// A connected piece of the reachable free area that no map knows at the end: where coverage
+// was lost, for a user to look at.
+struct MissedRegion {
+  double area_m2 = 0.0;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  // world
+  Eigen::Vector2d min_corner = Eigen::Vector2d::Zero();
+  Eigen::Vector2d max_corner = Eigen::Vector2d::Zero();
+};
+
 // Ground-truth scores of estimated maps, for reports only: never robot-side. Coverage is the
 // share of the reachable free area that is known (free or occupied) in the union of the
 // placed maps. That area is the explore bench's (nav::ReachableFreeArea): where the robot's
@@ -37,6 +47,7 @@ class RunEvaluator {
   RunEvaluator(const OccupancyGrid& floor_plan, const std::vector<Eigen::Vector2d>& starts,
                const RunEvaluatorOptions& options = {});
 
+  const GridGeometry& geometry() const { return geometry_; }  // the floor plan's
   size_t reachable_cells() const { return reachable_.size(); }
   size_t connected_free_cells() const { return connected_free_.size(); }
   double Coverage(const std::vector<PlacedGrid>& maps) const;
@@ -45,16 +56,25 @@ class RunEvaluator {
   // For each map, the reachable area (m^2) it knows that some other map knows too: how much
   // a robot's map could be merged on, judged with the true placements.
   std::vector<double> OverlapWithOthers(const std::vector<PlacedGrid>& maps) const;
+  // The reachable cells no map knows, as 8-connected regions, largest first.
+  std::vector<MissedRegion> MissedRegions(const std::vector<PlacedGrid>& maps) const;
+  // The floor plan's frame as an image, a pixel per cell, north up: walls black, other cells
+  // white, reachable cells a map knows light green, reachable cells none knows red.
+  cv::Mat CoverageImage(const std::vector<PlacedGrid>& maps) const;
   // Mean distance (m) of occupied map cells to the nearest true wall; -1 without any.
   double ReconstructionError(const std::vector<PlacedGrid>& maps) const;
 
  private:
   double WallDistance(const Eigen::Vector2d& world) const;
+  // Per floor-plan cell: 0 not reachable, 1 reachable and known, 2 reachable and unknown.
+  std::vector<uint8_t> ReachableKnown(const std::vector<PlacedGrid>& maps) const;
   static double KnownShare(const std::vector<Eigen::Vector2d>& points,
                            const std::vector<PlacedGrid>& maps);
 
   GridGeometry geometry_;
   std::vector<Eigen::Vector2d> reachable_;       // world centres of reachable free cells
+  std::vector<int> reachable_index_;             // their floor-plan cell indices, same order
+  std::vector<uint8_t> wall_;                    // per floor-plan cell: a wall to the simulator
   std::vector<Eigen::Vector2d> connected_free_;  // world centres of free cells joined to a start
   std::vector<float> wall_distance_;             // per floor-plan cell, m (distance transform)
 };

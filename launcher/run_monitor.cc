@@ -18,6 +18,8 @@
 #include <mrslam/participant_t.hpp>
 #include <mrslam/pose2d_cov_t.hpp>
 #include <mrslam/robot_status_t.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "common/map_image.h"
@@ -506,6 +508,31 @@ void RunMonitor::WriteMaps(const std::string& dir) const {
     throw std::runtime_error("cannot write " + dir + "/transforms.json");
 }
 
+bool RunMonitor::WriteCoverageMap(const std::string& png_path) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!evaluator_) return false;
+  cv::Mat image = evaluator_->CoverageImage(TeamMaps());
+  const GridGeometry& g = evaluator_->geometry();
+  const nlohmann::json frontiers = FrontiersJson();
+  if (frontiers.is_object()) {
+    for (const auto& f : frontiers["left_items"]) {
+      const Eigen::Vector2d cell =
+          (Eigen::Vector2d(f["world_x"].get<double>(), f["world_y"].get<double>()) - g.origin) /
+          g.resolution;
+      const cv::Point centre(static_cast<int>(cell.x()), g.height - 1 - static_cast<int>(cell.y()));
+      cv::circle(image, centre, std::max(3, g.width / 200), cv::Scalar(200, 90, 0), 1, cv::LINE_AA);
+    }
+  }
+  bool written = false;
+  try {
+    written = cv::imwrite(png_path, image);
+  } catch (const cv::Exception&) {
+    written = false;
+  }
+  if (!written) throw std::runtime_error("cannot write " + png_path);
+  return true;
+}
+
 std::string RunMonitor::ProgressLine(double wall_elapsed_s) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const double t = last_utime_ * 1e-6;
@@ -554,6 +581,27 @@ nlohmann::json RunMonitor::RobotsJson(double seconds) const {
   return robots;
 }
 
+namespace {
+
+// The reachable area no map knows at the end: its total, and its largest pieces.
+nlohmann::json MissedJson(const std::vector<MissedRegion>& regions) {
+  const size_t kListed = 10;
+  double total_m2 = 0.0;
+  nlohmann::json largest = nlohmann::json::array();
+  for (const MissedRegion& r : regions) {
+    total_m2 += r.area_m2;
+    if (largest.size() == kListed) continue;
+    largest.push_back({{"area_m2", r.area_m2},
+                       {"world_x", r.centroid.x()},
+                       {"world_y", r.centroid.y()},
+                       {"min", {r.min_corner.x(), r.min_corner.y()}},
+                       {"max", {r.max_corner.x(), r.max_corner.y()}}});
+  }
+  return {{"area_m2", total_m2}, {"regions", regions.size()}, {"largest", largest}};
+}
+
+}  // namespace
+
 void RunMonitor::AddCoverage(nlohmann::json* json) const {
   (*json)["coverage"] = coverage_.back().team;
   (*json)["coverage_connected_free"] = coverage_.back().team_connected_free;
@@ -564,6 +612,7 @@ void RunMonitor::AddCoverage(nlohmann::json* json) const {
       break;
     }
   }
+  (*json)["coverage_missed"] = MissedJson(evaluator_->MissedRegions(TeamMaps()));
   const double error = evaluator_->ReconstructionError(TeamMaps());
   (*json)["reconstruction_error_m"] = error >= 0 ? nlohmann::json(error) : nlohmann::json(nullptr);
   nlohmann::json series = nlohmann::json::array();

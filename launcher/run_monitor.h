@@ -103,6 +103,10 @@ class RunMonitor {
   // Writes each robot's last map and the global map as map_server pairs, plus
   // transforms.json, into dir. Throws (naming the file) when one cannot be written.
   void WriteMaps(const std::string& dir) const;
+  // Writes the floor plan with the reachable area the team's maps know and the area they do
+  // not (RunEvaluator::CoverageImage), the frontiers left ringed in blue, as a PNG. Returns
+  // false when the run has no floor plan; throws (naming the file) when it cannot be written.
+  bool WriteCoverageMap(const std::string& png_path) const;
   // Writes dir/NAME.tum (the SLAM estimate) and dir/NAME.truth.tum (ground truth) of every
   // robot, TUM format, both in the robot's map frame (its true start pose), the frame of the
   // report's ATE. Returns false when a file cannot be written.

@@ -118,6 +118,23 @@ TEST_CASE("the markdown report lists the frontiers left at the end with why") {
   CHECK(text.find("| Jade_Luna | too_narrow | 0.60 m | 7.25, 5.10 |") != std::string::npos);
 }
 
+TEST_CASE("the markdown report lists the reachable area left unknown, largest first") {
+  nlohmann::json report = {{"scenario", "office"}, {"robots", nlohmann::json::array()}};
+  CHECK(MarkdownOf(report, "no_missed").find("left unknown") == std::string::npos);
+  report["coverage_missed"] = {{"area_m2", 3.5},
+                               {"regions", 4},
+                               {"largest",
+                                {{{"area_m2", 2.25}, {"world_x", 1.5}, {"world_y", -2.0}},
+                                 {{"area_m2", 1.0}, {"world_x", 4.0}, {"world_y", 3.25}}}}};
+  const std::string text = MarkdownOf(report, "missed");
+  CHECK(text.find("3.5 m² in 4 piece(s)") != std::string::npos);
+  const size_t first = text.find("| 2.25 m² | 1.50, -2.00 |");
+  CHECK(first != std::string::npos);
+  const size_t second = text.find("| 1.00 m² | 4.00, 3.25 |");
+  CHECK(second != std::string::npos);
+  CHECK(second > first);
+}
+
 TEST_CASE("the markdown report names what holds the lockstep clock up, slowest first") {
   nlohmann::json report = {{"scenario", "office"}, {"robots", nlohmann::json::array()}};
   CHECK(MarkdownOf(report, "no_lockstep").find("Lockstep clock") == std::string::npos);

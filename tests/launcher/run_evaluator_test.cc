@@ -56,6 +56,38 @@ TEST_CASE(
   CHECK(evaluator.ConnectedFreeCoverage({{&plan, Rigid2()}}) == Approx(1.0));
 }
 
+TEST_CASE("evaluator: the reachable area no map knows is listed as regions, largest first") {
+  const OccupancyGrid room = Room();
+  RunEvaluator evaluator(room, {Eigen::Vector2d(1.0, 1.0)});
+  // A map that knows the room but two blocks of it: 20 x 10 cells and 4 x 5 cells.
+  OccupancyGrid map = room;
+  for (int y = 10; y < 20; ++y) {
+    for (int x = 30; x < 50; ++x) map.at(x, y) = kCellUnknown;
+  }
+  for (int y = 40; y < 45; ++y) {
+    for (int x = 5; x < 9; ++x) map.at(x, y) = kCellUnknown;
+  }
+  // Unknown cells beyond the sealed closet's wall are not reachable, so they are no region.
+  for (int y = 1; y < 59; ++y) map.at(70, y) = kCellUnknown;
+  const std::vector<MissedRegion> regions = evaluator.MissedRegions({{&map, Rigid2()}});
+  REQUIRE(regions.size() == 2);
+  CHECK(regions[0].area_m2 == Approx(200 * 0.0025));
+  CHECK(regions[0].centroid.x() == Approx(2.0));
+  CHECK(regions[0].centroid.y() == Approx(0.75));
+  CHECK(regions[0].min_corner.x() == Approx(1.5));
+  CHECK(regions[0].max_corner.y() == Approx(1.0));
+  CHECK(regions[1].area_m2 == Approx(20 * 0.0025));
+  CHECK(evaluator.MissedRegions({{&room, Rigid2()}}).empty());
+  // The image is the plan north up: the big block's cells are red, the walls black.
+  const cv::Mat image = evaluator.CoverageImage({{&map, Rigid2()}});
+  REQUIRE(image.rows == 60);
+  REQUIRE(image.cols == 80);
+  CHECK(image.at<cv::Vec3b>(59 - 15, 40) == cv::Vec3b(40, 40, 230));
+  CHECK(image.at<cv::Vec3b>(59 - 30, 20) == cv::Vec3b(170, 225, 170));
+  CHECK(image.at<cv::Vec3b>(59 - 30, 60) == cv::Vec3b(0, 0, 0));
+  CHECK(image.at<cv::Vec3b>(59 - 30, 70) == cv::Vec3b(255, 255, 255));
+}
+
 TEST_CASE("evaluator: a reference map's unknown cells are neither walls nor area to know") {
   // A log run's reference map: the room's right third, up to the closet's wall, was never
   // seen.
