@@ -195,23 +195,29 @@ struct WallCheck {
   }
 };
 
-// Walls of `from` (its occupied cells) under the transform, classified against `to`: near a
-// wall of `to` (agreeing), in free space of `to` far from any wall (conflicting), or unknown.
+// Calls visit(x, y, distance) for every step-th wall of `from` (its occupied cells) under the
+// transform that lands on a known cell (x, y) of `to`, with that cell's distance to a wall.
+template <typename Visit>
+void ForEachWallOnKnown(const std::vector<float>& wx, const std::vector<float>& wy,
+                        const ClassifiedGrid& to, const DistanceField& to_distance,
+                        const Pose& pose, size_t step, Visit visit) {
+  for (size_t i = 0; i < wx.size(); i += step) {
+    const int x = RoundToInt(pose.X(wx[i], wy[i]));
+    const int y = RoundToInt(pose.Y(wx[i], wy[i]));
+    if (to.AtOr(x, y) == kClassUnknown) continue;
+    visit(x, y, to_distance.At(x, y));
+  }
+}
+
+// Walls of `from` under the transform, classified against `to`: near a wall of `to`
+// (agreeing), in free space of `to` far from any wall (conflicting), or unknown.
 WallCheck CheckWalls(const std::vector<float>& wx, const std::vector<float>& wy,
                      const ClassifiedGrid& to, const DistanceField& to_distance, const Pose& pose,
                      double tolerance, size_t step = 1) {
   WallCheck check;
-  for (size_t i = 0; i < wx.size(); i += step) {
-    const int x = RoundToInt(pose.X(wx[i], wy[i]));
-    const int y = RoundToInt(pose.Y(wx[i], wy[i]));
-    const uint8_t c = to.AtOr(x, y);
-    if (c == kClassUnknown) continue;
-    if (to_distance.At(x, y) <= tolerance) {
-      ++check.agreeing;
-    } else {
-      ++check.conflicting;
-    }
-  }
+  ForEachWallOnKnown(wx, wy, to, to_distance, pose, step, [&](int, int, int distance) {
+    ++(distance <= tolerance ? check.agreeing : check.conflicting);
+  });
   return check;
 }
 
@@ -225,29 +231,20 @@ WallCheck CheckWallsWithDrift(const std::vector<float>& wx, const std::vector<fl
   if (drift_per_cell <= 0.0) return CheckWalls(wx, wy, to, to_distance, pose, tolerance);
   double sum_x = 0.0, sum_y = 0.0;
   int anchored = 0;
-  for (size_t i = 0; i < wx.size(); ++i) {
-    const int x = RoundToInt(pose.X(wx[i], wy[i]));
-    const int y = RoundToInt(pose.Y(wx[i], wy[i]));
-    if (to.AtOr(x, y) == kClassUnknown || to_distance.At(x, y) > tolerance) continue;
+  ForEachWallOnKnown(wx, wy, to, to_distance, pose, 1, [&](int x, int y, int distance) {
+    if (distance > tolerance) return;
     sum_x += x;
     sum_y += y;
     ++anchored;
-  }
+  });
   if (anchored == 0) return CheckWalls(wx, wy, to, to_distance, pose, tolerance);
   const double anchor_x = sum_x / anchored, anchor_y = sum_y / anchored;
   WallCheck check;
-  for (size_t i = 0; i < wx.size(); ++i) {
-    const int x = RoundToInt(pose.X(wx[i], wy[i]));
-    const int y = RoundToInt(pose.Y(wx[i], wy[i]));
-    if (to.AtOr(x, y) == kClassUnknown) continue;
+  ForEachWallOnKnown(wx, wy, to, to_distance, pose, 1, [&](int x, int y, int distance) {
     const double allowed = std::min(
         max_tolerance, tolerance + drift_per_cell * std::hypot(x - anchor_x, y - anchor_y));
-    if (to_distance.At(x, y) <= allowed) {
-      ++check.agreeing;
-    } else {
-      ++check.conflicting;
-    }
-  }
+    ++(distance <= allowed ? check.agreeing : check.conflicting);
+  });
   return check;
 }
 
