@@ -68,8 +68,20 @@ std::unique_ptr<MapMatcher> CreateMatcher(const std::string& method) {
     options.kind = FeatureMatcherOptions::Kind::kOrb;
     return std::make_unique<FeatureMatcher>(options);
   }
-  throw std::invalid_argument("unknown merge method '" + method +
-                              "' (expected paper, paper-exact, akaze or orb)");
+  throw std::invalid_argument("unknown merge method '" + method + "' (expected one of " +
+                              MatcherMethodList() + ")");
+}
+
+const std::vector<std::string>& MatcherMethods() {
+  static const std::vector<std::string> names = {"paper", "paper-first", "paper-exact", "akaze",
+                                                 "orb"};
+  return names;
+}
+
+std::string MatcherMethodList() {
+  std::string list;
+  for (const std::string& name : MatcherMethods()) list += (list.empty() ? "" : ", ") + name;
+  return list;
 }
 
 Rigid2 CellToFrameTransform(const Rigid2& cells_b_to_a, const GridGeometry& a,

@@ -70,6 +70,10 @@ class MapMatcher {
 // where it rejects), "paper-first" (the first stage alone), "paper-exact" (the paper's
 // configuration, no improvements), "akaze" or "orb". Throws std::invalid_argument on another name.
 std::unique_ptr<MapMatcher> CreateMatcher(const std::string& method);
+// The names CreateMatcher takes, for the programs' and the scenario's checks, and the same as
+// one comma-separated line for their messages.
+const std::vector<std::string>& MatcherMethods();
+std::string MatcherMethodList();
 
 // A pairwise estimate between grids of any resolutions and origins: the coarser grid is
 // resampled to the finer resolution first. Throws InputError when a resolution is not a

@@ -118,7 +118,7 @@ int RunMergeCommand(int argc, char** argv) {
   app.add_option("A", path_a, "reference map image (PGM/PNG or ROS yaml)")->required();
   app.add_option("B", path_b, "map image to place into A")->required();
   app.add_option("--method", method, "paper, paper-first, paper-exact, akaze or orb")
-      ->check(CLI::IsMember({"paper", "paper-first", "paper-exact", "akaze", "orb"}));
+      ->check(CLI::IsMember(merge::MatcherMethods()));
   app.add_flag("--json", json, "print one JSON object on stdout");
   app.add_option("--out", out_path, "write the merged map image (when accepted)");
   try {

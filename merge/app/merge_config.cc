@@ -1,15 +1,16 @@
 #include "merge/app/merge_config.h"
 
+#include <algorithm>
 #include <string>
+
+#include "merge/map_matcher.h"
 
 namespace mrslam::merge {
 namespace {
 
 bool IsMethod(const std::string& method) {
-  for (const char* known : {"paper", "paper-first", "paper-exact", "akaze", "orb"}) {
-    if (method == known) return true;
-  }
-  return false;
+  const std::vector<std::string>& known = MatcherMethods();
+  return std::find(known.begin(), known.end(), method) != known.end();
 }
 
 void ReadHysteresis(Section s, TransformHysteresisOptions* o) {
@@ -44,9 +45,9 @@ void ReadFusion(Section s, FusionOptions* o) {
 MergeProcessOptions ReadMergeOptions(Section& section) {
   MergeProcessOptions options;
   OnlineMergerOptions& m = options.merger;
-  section.Optional("method", &m.method, "paper, paper-first, paper-exact, akaze or orb");
+  section.Optional("method", &m.method, MatcherMethodList().c_str());
   if (!IsMethod(m.method)) {
-    section.Fail(section.Key("method"), "paper, paper-first, paper-exact, akaze or orb");
+    section.Fail(section.Key("method"), "one of " + MatcherMethodList());
   }
   section.OptionalPositive("period", &m.period_s, "s");
   section.OptionalPositive("transforms_period", &options.transforms_period_s, "s");

@@ -15,6 +15,7 @@
 #include "lcmio/grid_message.h"
 #include "lcmio/node.h"
 #include "merge/app/merge_config.h"
+#include "merge/map_matcher.h"
 #include "merge/merger_state_file.h"
 #include "merge/online_merger.h"
 #include "sim/scenario/scenario.h"
@@ -210,7 +211,7 @@ int main(int argc, char** argv) {
   node_options.name = "merge";
   app.add_option("--robots", robots_arg, "robot names, comma-separated")->required();
   app.add_option("--method", method, "paper, paper-first, paper-exact, akaze or orb")
-      ->check(CLI::IsMember({"paper", "paper-first", "paper-exact", "akaze", "orb"}));
+      ->check(CLI::IsMember(merge::MatcherMethods()));
   app.add_option("--period", period,
                  "re-estimate at most every this many seconds of sim time (when a map changed)");
   app.add_option("--transforms-period", transforms_period,
