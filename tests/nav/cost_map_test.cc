@@ -9,25 +9,31 @@
 namespace mrslam::nav {
 namespace {
 
-TEST_CASE("nav distance transform matches brute force on a random grid", "[nav]") {
-  const int width = 37, height = 23;
-  std::mt19937_64 rng(7);
-  std::bernoulli_distribution source(0.03);
-  std::vector<uint8_t> is_source(width * height, 0);
-  for (auto& s : is_source) s = source(rng) ? 1 : 0;
-  is_source[5] = 1;
-  const std::vector<float> d = SquaredDistanceTransform(is_source, width, height);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      double best = 1e18;
-      for (int sy = 0; sy < height; ++sy) {
-        for (int sx = 0; sx < width; ++sx) {
-          if (is_source[sy * width + sx]) {
-            best = std::min(best, double((x - sx) * (x - sx) + (y - sy) * (y - sy)));
+TEST_CASE("nav distance transform matches brute force exactly on random grids", "[nav]") {
+  // Dense and sparse sources, so that many columns and rows have none.
+  struct Case {
+    int width, height;
+    double density;
+  };
+  for (const Case& c : {Case{37, 23, 0.03}, Case{23, 41, 0.005}, Case{64, 3, 0.02}}) {
+    std::mt19937_64 rng(7);
+    std::bernoulli_distribution source(c.density);
+    std::vector<uint8_t> is_source(c.width * c.height, 0);
+    for (auto& s : is_source) s = source(rng) ? 1 : 0;
+    is_source[5] = 1;
+    const std::vector<float> d = SquaredDistanceTransform(is_source, c.width, c.height);
+    for (int y = 0; y < c.height; ++y) {
+      for (int x = 0; x < c.width; ++x) {
+        double best = 1e18;
+        for (int sy = 0; sy < c.height; ++sy) {
+          for (int sx = 0; sx < c.width; ++sx) {
+            if (is_source[sy * c.width + sx]) {
+              best = std::min(best, double((x - sx) * (x - sx) + (y - sy) * (y - sy)));
+            }
           }
         }
+        REQUIRE(d[y * c.width + x] == static_cast<float>(best));
       }
-      REQUIRE(d[y * width + x] == Approx(best));
     }
   }
 }
