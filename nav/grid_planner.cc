@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -39,6 +41,67 @@ class MinQueue {
   std::vector<QueueEntry>& heap_;
 };
 
+// A monotone min-queue (a radix heap over the priorities' bit patterns, which order as the
+// non-negative doubles do) for Dijkstra's wavefront, whose pushes never go below the last
+// pop: pushes are O(1) and each entry moves down at most 64 buckets, where a binary heap's
+// sift costs log n comparisons on every push and pop. Entries of equal priority come out in
+// another order than the heap's, which leaves the wavefront's costs as they were: each is the
+// least over its neighbours' settled costs, whatever order they settled in.
+class RadixQueue {
+ public:
+  explicit RadixQueue(std::vector<std::vector<QueueEntry>>* buckets) : buckets_(*buckets) {
+    buckets_.resize(kBuckets);
+    clear();
+  }
+  bool empty() const { return size_ == 0; }
+  void push(const QueueEntry& entry) {
+    buckets_[BucketOf(Key(entry.priority))].push_back(entry);
+    ++size_;
+  }
+  // Removes and returns an entry of least priority; the queue must not be empty.
+  QueueEntry pop() {
+    if (buckets_[0].empty()) Redistribute();
+    const QueueEntry entry = buckets_[0].back();
+    buckets_[0].pop_back();
+    --size_;
+    return entry;
+  }
+  void clear() {
+    for (auto& bucket : buckets_) bucket.clear();
+    size_ = 0;
+    last_ = 0;
+  }
+
+ private:
+  static constexpr int kBuckets = 65;
+  static uint64_t Key(double priority) {
+    uint64_t key;
+    std::memcpy(&key, &priority, sizeof key);
+    return key;
+  }
+  // Bucket 0 holds keys equal to the last popped one; bucket b, keys whose highest bit that
+  // differs from it is bit b - 1.
+  int BucketOf(uint64_t key) const {
+    const uint64_t differs = key ^ last_;
+    return differs == 0 ? 0 : 64 - __builtin_clzll(differs);
+  }
+  // Moves the lowest non-empty bucket's entries down, around its least key.
+  void Redistribute() {
+    int b = 1;
+    while (buckets_[b].empty()) ++b;
+    std::vector<QueueEntry>& from = buckets_[b];
+    uint64_t least = Key(from.front().priority);
+    for (const QueueEntry& e : from) least = std::min(least, Key(e.priority));
+    last_ = least;
+    for (const QueueEntry& e : from) buckets_[BucketOf(Key(e.priority))].push_back(e);
+    from.clear();
+  }
+
+  std::vector<std::vector<QueueEntry>>& buckets_;
+  size_t size_ = 0;
+  uint64_t last_ = 0;
+};
+
 // The searches' per-cell arrays, kept per thread and reused: on a large map, allocating them
 // afresh for every robot and round cost decide more in page faults than the search itself.
 // A search never runs inside another on one thread, so one set serves them all.
@@ -47,6 +110,8 @@ struct SearchScratch {
   std::vector<int32_t> parent;
   std::vector<uint8_t> flags;  // closed cells (A*) or targets (wavefront)
   std::vector<QueueEntry> heap;
+  std::vector<std::vector<QueueEntry>> buckets;  // the wavefront's RadixQueue
+  std::vector<float> entry;                      // the wavefront's EntryCosts
 };
 
 SearchScratch& ThreadScratch() {
@@ -232,17 +297,36 @@ size_t MarkTargets(const GridGeometry& g, const std::vector<Eigen::Vector2d>& ta
   return count;
 }
 
-// Relaxes the 8 neighbours of a settled cell, queueing those it reaches more cheaply.
-void RelaxNeighbours(const GridGeometry& g, const Passability& pass, const QueueEntry& top,
-                     std::vector<double>* cost, MinQueue* open) {
+// Passability's cost of entering each cell, or -1 where it may not be entered: one lookup for
+// each of the 16 CanEnter calls (8 neighbours, and two per diagonal) a settled cell makes.
+void EntryCosts(const CostMap& map, const Passability& pass, std::vector<float>* entry) {
+  const GridGeometry& g = map.geometry;
+  entry->resize(g.NumCells());
+  for (int y = 0; y < g.height; ++y) {
+    float* row = entry->data() + g.Index(0, y);
+    for (int x = 0; x < g.width; ++x) {
+      row[x] = pass.CanEnter(x, y) ? static_cast<float>(pass.Cost(x, y)) : -1.0f;
+    }
+  }
+}
+
+// Relaxes the 8 neighbours of a settled cell, queueing those it reaches more cheaply. No
+// corner cutting: a diagonal step needs both cells beside it enterable, as in PlanPath.
+void RelaxNeighbours(const GridGeometry& g, const std::vector<float>& entry, const QueueEntry& top,
+                     std::vector<double>* cost, RadixQueue* open) {
   const int x = static_cast<int>(top.index % g.width);
   const int y = static_cast<int>(top.index / g.width);
+  const auto enter = [&](int cx, int cy) {
+    return g.Contains(cx, cy) ? entry[g.Index(cx, cy)] : -1.0f;
+  };
   for (int k = 0; k < 8; ++k) {
     const int nx = x + kDx[k];
     const int ny = y + kDy[k];
-    if (!pass.CanEnter(nx, ny) || !DiagonalAllowed(pass, x, y, kDx[k], kDy[k])) continue;
+    const float enter_cost = enter(nx, ny);
+    if (enter_cost < 0.0f) continue;
+    if (k >= 4 && (enter(x + kDx[k], y) < 0.0f || enter(x, y + kDy[k]) < 0.0f)) continue;
     const size_t ni = g.Index(nx, ny);
-    const double candidate = top.priority + (k < 4 ? 1.0 : kSqrt2) * pass.Cost(nx, ny);
+    const double candidate = top.priority + (k < 4 ? 1.0 : kSqrt2) * enter_cost;
     if (candidate < (*cost)[ni]) {
       (*cost)[ni] = candidate;
       open->push({candidate, ni});
@@ -273,7 +357,8 @@ void ComputeDistanceField(const CostMap& map, const Eigen::Vector2d& source,
   SearchScratch& scratch = ThreadScratch();
   std::vector<double>& cost = scratch.cost;
   cost.assign(g.NumCells(), std::numeric_limits<double>::infinity());
-  MinQueue open(&scratch.heap);
+  RadixQueue open(&scratch.buckets);
+  EntryCosts(map, pass, &scratch.entry);
   const size_t source_index = g.Index(source_cell.x(), source_cell.y());
   cost[source_index] = 0.0;
   open.push({0.0, source_index});
@@ -284,8 +369,7 @@ void ComputeDistanceField(const CostMap& map, const Eigen::Vector2d& source,
     if (targets_left == 0) open.clear();
   }
   while (!open.empty()) {
-    const QueueEntry top = open.top();
-    open.pop();
+    const QueueEntry top = open.pop();
     if (top.priority > cost[top.index]) continue;
     if (targets_left > 0 && is_target[top.index]) {
       is_target[top.index] = 0;
@@ -296,7 +380,7 @@ void ComputeDistanceField(const CostMap& map, const Eigen::Vector2d& source,
         return;
       }
     }
-    RelaxNeighbours(g, pass, top, &cost, &open);
+    RelaxNeighbours(g, scratch.entry, top, &cost, &open);
   }
   StoreCosts(cost, std::numeric_limits<double>::infinity(), &field);
 }
