@@ -1,4 +1,5 @@
-add_library(mrslam_launcher process_group.cc run_monitor.cc run_evaluator.cc run_command.cc
+add_library(mrslam_launcher process_group.cc run_monitor.cc run_evaluator.cc laser_coverage.cc
+  run_command.cc
   fault_schedule.cc
   monitor_command.cc inject_command.cc plot_axes.cc
   spy_command.cc replay_command.cc report_writer.cc experiment_command.cc log_maps.cc

@@ -224,6 +224,9 @@ void WriteMarkdownReport(const nlohmann::json& report, const std::string& dir) {
   md << "| coverage at the end | " << Number(Field(report, "coverage"), 1, " %", 100.0) << " |\n";
   md << "| coverage of every free cell joined to a start (older figure) | "
      << Number(report.value("coverage_connected_free", nlohmann::json()), 1, " %", 100.0) << " |\n";
+  md << "| the reachable free area the lasers saw from the true poses (exploration without map "
+        "error) | "
+     << Number(report.value("coverage_seen", nlohmann::json()), 1, " %", 100.0) << " |\n";
   md << "| reconstruction error | "
      << Number(Field(report, "reconstruction_error_m"), 1, " cm", 100.0) << " |\n";
   const nlohmann::json merge = report.value("merge", nlohmann::json::object());

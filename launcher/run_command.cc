@@ -747,6 +747,7 @@ nlohmann::json BuildReport(const RunArgs& args, const RunPlan& plan, const RunOu
   report["reconstruction_error_m"] = heard.value("reconstruction_error_m", nlohmann::json(nullptr));
   report["coverage_series"] = heard.value("coverage_series", nlohmann::json::array());
   report["coverage_missed"] = heard.value("coverage_missed", nlohmann::json(nullptr));
+  report["coverage_seen"] = heard.value("coverage_seen", nlohmann::json(nullptr));
   report["wall_time_s"] = outcome.wall_time;
   report["realtime_factor"] = outcome.wall_time > 0 ? sim_time / outcome.wall_time : 0.0;
   report["merge"] = heard["merge"];

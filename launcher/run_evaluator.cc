@@ -148,6 +148,13 @@ double RunEvaluator::KnownShare(const std::vector<Eigen::Vector2d>& points,
   return static_cast<double>(known) / points.size();
 }
 
+double RunEvaluator::SeenShare(const LaserCoverage& seen) const {
+  if (reachable_index_.empty()) return 0.0;
+  size_t count = 0;
+  for (const int i : reachable_index_) count += seen.Seen(i) ? 1 : 0;
+  return static_cast<double>(count) / reachable_index_.size();
+}
+
 std::vector<uint8_t> RunEvaluator::ReachableKnown(const std::vector<PlacedGrid>& maps) const {
   const PlacedMapLookup lookup(maps);
   std::vector<uint8_t> state(geometry_.NumCells(), 0);

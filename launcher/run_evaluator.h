@@ -6,6 +6,7 @@
 
 #include "common/occupancy_grid.h"
 #include "common/rigid2.h"
+#include "launcher/laser_coverage.h"
 
 namespace mrslam::launcher {
 
@@ -56,6 +57,8 @@ class RunEvaluator {
   // For each map, the reachable area (m^2) it knows that some other map knows too: how much
   // a robot's map could be merged on, judged with the true placements.
   std::vector<double> OverlapWithOthers(const std::vector<PlacedGrid>& maps) const;
+  // The share of the reachable area that the lasers saw from the true poses.
+  double SeenShare(const LaserCoverage& seen) const;
   // The reachable cells no map knows, as 8-connected regions, largest first.
   std::vector<MissedRegion> MissedRegions(const std::vector<PlacedGrid>& maps) const;
   // The floor plan's frame as an image, a pixel per cell, north up: walls black, other cells

@@ -11,6 +11,7 @@
 #include <mrslam/exploration_status_t.hpp>
 #include <mrslam/fault_t.hpp>
 #include <mrslam/frontier_set_t.hpp>
+#include <mrslam/laser_scan_t.hpp>
 #include <mrslam/map_transform_set_t.hpp>
 #include <mrslam/merge_attempt_t.hpp>
 #include <mrslam/occupancy_grid_t.hpp>
@@ -102,6 +103,7 @@ RunMonitor::RunMonitor(const Config& config) : config_(config), robots_(config.r
     evaluator_options.unknown_is_unseen = config.unknown_is_unseen;
     evaluator_options.robot_radius_m = config.robot_radius_m;
     evaluator_ = std::make_unique<RunEvaluator>(*config.floor_plan, starts, evaluator_options);
+    laser_coverage_ = std::make_unique<LaserCoverage>(config.floor_plan->geometry);
   }
   for (const auto& robot : robots_) tracks_[robot];
   // Every message is counted (and logged) first, then handed to its channel's handler.
@@ -320,8 +322,42 @@ void RunMonitor::KeepFrontiers(const mrslam::frontier_set_t& msg) {
   frontier_sets_[msg.map] = std::move(set);
 }
 
+namespace {
+
+// A robot moves about 0.2 m in half a second, a twentieth of its laser's reach: scans that
+// far apart leave hardly a gap in what the lasers saw (the office: 99.89 % seen against
+// 99.94 % known), and cost the launcher a fifth of every scan of a 10 Hz laser.
+constexpr int64_t kLaserCoveragePeriodUs = 500000;
+
+}  // namespace
+
+void RunMonitor::AddToLaserCoverage(RobotTrack* track, const mrslam::laser_scan_t& scan) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (track->last_laser_utime >= 0 &&
+      scan.utime - track->last_laser_utime < kLaserCoveragePeriodUs) {
+    return;
+  }
+  // The truth nearest the scan, within half a scan period of 10 Hz; none yet: a later scan.
+  const auto& truths = track->ground_truth;
+  auto truth = truths.lower_bound(scan.utime);
+  if (truth == truths.end() || (truth != truths.begin() &&
+                                scan.utime - std::prev(truth)->first < truth->first - scan.utime)) {
+    if (truth == truths.begin()) return;
+    truth = std::prev(truth);
+  }
+  if (std::abs(truth->first - scan.utime) > 50000) return;
+  track->last_laser_utime = scan.utime;
+  laser_coverage_->AddScan(truth->second, scan.angle_min, scan.angle_increment, scan.range_max,
+                           scan.ranges);
+}
+
 void RunMonitor::SubscribeRobotChannels(const std::string& robot) {
   RobotTrack* track = &tracks_.at(robot);
+  if (laser_coverage_) {
+    node_->SubscribeUnheld<mrslam::laser_scan_t>(
+        lcmio::ScanChannel(robot),
+        [this, track](const mrslam::laser_scan_t& scan) { AddToLaserCoverage(track, scan); });
+  }
   node_->SubscribeUnheld<mrslam::odometry_t>(
       lcmio::GroundTruthChannel(robot), [this, track](const mrslam::odometry_t& truth) {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -613,6 +649,7 @@ void RunMonitor::AddCoverage(nlohmann::json* json) const {
     }
   }
   (*json)["coverage_missed"] = MissedJson(evaluator_->MissedRegions(TeamMaps()));
+  (*json)["coverage_seen"] = evaluator_->SeenShare(*laser_coverage_);
   const double error = evaluator_->ReconstructionError(TeamMaps());
   (*json)["reconstruction_error_m"] = error >= 0 ? nlohmann::json(error) : nlohmann::json(nullptr);
   nlohmann::json series = nlohmann::json::array();

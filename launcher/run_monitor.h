@@ -9,6 +9,7 @@
 #include <memory>
 #include <mrslam/fault_t.hpp>
 #include <mrslam/frontier_set_t.hpp>
+#include <mrslam/laser_scan_t.hpp>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -18,6 +19,7 @@
 
 #include "common/occupancy_grid.h"
 #include "common/rigid2.h"
+#include "launcher/laser_coverage.h"
 #include "launcher/run_evaluator.h"
 #include "lcmio/node.h"
 
@@ -86,6 +88,7 @@ class RunMonitor {
     bool wrong_now = false;   // placed wrong by the latest transforms
     bool ever_wrong = false;  // was placed wrong at some time
     double first_wrong_time_s = -1.0;
+    int64_t last_laser_utime = -1;  // the last scan LaserCoverage took
   };
   struct CoverageSample {
     double time_s = 0.0;
@@ -137,6 +140,9 @@ class RunMonitor {
   void Count(const std::string& channel, const void* data, int size);
   void SubscribeTeamChannels();
   void SubscribeRobotChannels(const std::string& robot);
+  // Casts a robot's scan from its true pose into laser_coverage_, at most once per
+  // kLaserCoveragePeriodUs of its scans; the truth must have arrived. Takes the lock.
+  void AddToLaserCoverage(RobotTrack* track, const mrslam::laser_scan_t& scan);
   // FAULTS: drops are counted per channel; everything else is kept as an event. Caller holds
   // mutex_.
   void HandleFault(const mrslam::fault_t& fault);
@@ -170,6 +176,7 @@ class RunMonitor {
   Config config_;
   std::vector<std::string> robots_;
   std::unique_ptr<RunEvaluator> evaluator_;
+  std::unique_ptr<LaserCoverage> laser_coverage_;  // with the evaluator
   OccupancyGrid merged_map_;
   bool has_merged_map_ = false;
   std::string merged_group_;

@@ -2,6 +2,7 @@ mrslam_add_catch_test(launcher_tools_test tools SOURCES monitor_test.cc run_moni
   LIBS mrslam_launcher NETNS)
 add_dependencies(launcher_tools_test mrslam mrslam-sim mrslam_lcmtypes_jar mrslam_spy_jar)
 mrslam_add_catch_test(launcher_evaluator_test tools SOURCES run_evaluator_test.cc log_maps_test.cc
+  laser_coverage_test.cc
   experiment_command_test.cc report_writer_test.cc
   LIBS mrslam_launcher)
 if(TARGET mrslam-merge AND TARGET mrslam-slam AND TARGET mrslam-nav AND TARGET mrslam-decide)
