@@ -791,9 +791,9 @@ nlohmann::json RunSummaryJson(const nlohmann::json& report, const std::string& r
                               const std::string& end_reason, int exit_code) {
   nlohmann::json summary = {
       {"end_reason", end_reason}, {"exit_code", exit_code}, {"report", report_path}};
-  for (const char* key :
-       {"scenario", "seed", "run_id", "lcm_url", "sim_time_s", "wall_time_s", "realtime_factor",
-        "finished", "exploration_time_s", "t90_s", "coverage", "reconstruction_error_m"}) {
+  for (const char* key : {"scenario", "seed", "run_id", "lcm_url", "sim_time_s", "wall_time_s",
+                          "realtime_factor", "finished", "exploration_time_s", "t90_s", "coverage",
+                          "coverage_seen", "reconstruction_error_m"}) {
     summary[key] = report.value(key, nlohmann::json());
   }
   return summary;
