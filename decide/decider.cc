@@ -114,6 +114,9 @@ struct Decider::GroupWork {
   };
   std::vector<Trail> trails;                     // the live robots'
   std::vector<std::vector<std::string>> barred;  // per candidate: robots held back from it
+  // Per candidate: its path cost per robot of the input on their own maps, where the group's
+  // map does not reach it (FindNarrowFrontiers); empty: the group map's wavefront decides.
+  std::vector<std::vector<double>> own_map_cost;
 };
 
 RobotView Decider::ViewOf(const MapGroup& group, const GroupMember& member, RobotRecord* record,
@@ -175,7 +178,7 @@ std::vector<Decider::GroupWork> Decider::BuildViews(double time_s,
   std::vector<GroupWork> work;
   for (const MapGroup& group : groups) {
     if (group.grid.empty()) continue;
-    GroupWork w{&group, {}, 0, 0, {}, {}, false, {}, {}, {}};
+    GroupWork w{&group, {}, 0, 0, {}, {}, false, {}, {}, {}, {}};
     for (const GroupMember& member : group.members) {
       auto it = records_.find(member.robot);
       if (it == records_.end()) continue;
@@ -284,10 +287,11 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
   std::vector<Frontier> frontiers =
       DropBlacklisted(std::move(found), blocked, &w->barred, &published.left);
   if (frontiers.empty()) {
-    NarrowFrontiers narrow = FindNarrowFrontiers(*w, seeds, blocked, published.left);
+    NarrowFrontiers narrow = FindNarrowFrontiers(*w, *input, seeds, blocked, published.left);
     for (LeftFrontier& f : narrow.left) published.left.push_back(std::move(f));
     frontiers = std::move(narrow.observable);
     w->barred = std::move(narrow.barred);
+    w->own_map_cost = std::move(narrow.own_map_cost);
   }
   w->first_candidate = static_cast<int>(input->candidates.size());
   for (const Frontier& f : frontiers) {
@@ -310,7 +314,7 @@ void Decider::AddGroupFrontiers(double time_s, GroupWork* w, DecisionInput* inpu
 }
 
 Decider::NarrowFrontiers Decider::FindNarrowFrontiers(
-    const GroupWork& w, const std::vector<Eigen::Vector2d>& seeds,
+    const GroupWork& w, const DecisionInput& input, const std::vector<Eigen::Vector2d>& seeds,
     const std::vector<Blocked>& blocked, const std::vector<LeftFrontier>& known) const {
   // The search through every free cell finds the clusters the disc search found again:
   // those already known keep their reason.
@@ -342,11 +346,63 @@ Decider::NarrowFrontiers Decider::FindNarrowFrontiers(
   }
   NarrowFrontiers narrow;
   narrow.observable = DropBlacklisted(std::move(observable), blocked, &narrow.barred, &narrow.left);
-  std::vector<std::vector<std::string>> unused;
-  for (Frontier& f : DropBlacklisted(std::move(hidden), blocked, &unused, &narrow.left)) {
-    narrow.left.push_back({std::move(f), LeftReason::kTooNarrow});
+  narrow.own_map_cost.resize(narrow.observable.size());
+  std::vector<std::vector<std::string>> hidden_barred;
+  hidden = DropBlacklisted(std::move(hidden), blocked, &hidden_barred, &narrow.left);
+  std::vector<std::vector<double>> own_cost;  // per robot, per hidden frontier
+  if (options_.narrow_through_own_maps && !hidden.empty()) {
+    std::vector<Eigen::Vector2d> targets;
+    for (const Frontier& f : hidden) targets.push_back(f.target);
+    own_cost = OwnMapCosts(w, input, targets);
+  }
+  for (size_t i = 0; i < hidden.size(); ++i) {
+    std::vector<double> costs;
+    for (const std::vector<double>& robot : own_cost) costs.push_back(robot[i]);
+    if (std::none_of(costs.begin(), costs.end(), [](double c) { return std::isfinite(c); })) {
+      narrow.left.push_back({std::move(hidden[i]), LeftReason::kTooNarrow});
+      continue;
+    }
+    narrow.observable.push_back(std::move(hidden[i]));
+    narrow.barred.push_back(std::move(hidden_barred[i]));
+    narrow.own_map_cost.push_back(std::move(costs));
   }
   return narrow;
+}
+
+std::vector<std::vector<double>> Decider::OwnMapCosts(
+    const GroupWork& w, const DecisionInput& input,
+    const std::vector<Eigen::Vector2d>& targets) const {
+  std::vector<std::vector<double>> costs(input.robots.size(),
+                                         std::vector<double>(targets.size(), kUnreachable));
+  nav::GridPlannerOptions wavefront = options_.planner;
+  wavefront.allow_unknown = false;  // as FillPathCosts: through known space
+  for (const int v : w.views) {
+    const RobotView& robot = input.robots[v];
+    const GroupMember* member = w.group->Find(robot.name);
+    if (robot.state == NavState::kFailure || !member || !member->own_map) continue;
+    const Rigid2 group_to_own = member->map_to_group.inverse();
+    const Eigen::Vector2d position = group_to_own * robot.position;
+    const OccupancyGrid grid =
+        nav::FreeOccupiedNear(*member->own_map, {position}, options_.clear_robot_footprint_m);
+    std::vector<Eigen::Vector2d> own_targets;
+    for (const Eigen::Vector2d& t : targets) own_targets.push_back(group_to_own * t);
+    const auto reaches_any = [&](const nav::DistanceField& field) {
+      return std::any_of(own_targets.begin(), own_targets.end(),
+                         [&](const Eigen::Vector2d& t) { return std::isfinite(field.At(t)); });
+    };
+    // As the navigator plans: with the disc first, then with the relaxed clearance.
+    nav::DistanceField field = nav::ComputeDistanceField(nav::BuildCostMap(grid, options_.cost_map),
+                                                         position, wavefront, &own_targets);
+    if (!reaches_any(field) && options_.relaxed_clearance_m > 0.0) {
+      field = nav::ComputeDistanceField(nav::BuildCostMap(grid, RelaxedCostMapOptions()), position,
+                                        wavefront, &own_targets);
+    }
+    for (size_t k = 0; k < own_targets.size(); ++k) {
+      const float cost = field.At(own_targets[k]);
+      if (std::isfinite(cost)) costs[v][k] = cost;
+    }
+  }
+  return costs;
 }
 
 void Decider::LeaveUnreached(const std::vector<GroupWork>& work, const DecisionInput& input,
@@ -403,7 +459,9 @@ std::vector<bool> Decider::FillPathCosts(const std::vector<GroupWork>& work,
       }
       for (int c = w.first_candidate; c < w.first_candidate + w.num_candidates; ++c) {
         double& cost = input->cost[v][c];
-        cost = field.At(input->candidates[c].point);
+        const size_t i = static_cast<size_t>(c - w.first_candidate);
+        const bool own = i < w.own_map_cost.size() && !w.own_map_cost[i].empty();
+        cost = own ? w.own_map_cost[i][v] : field.At(input->candidates[c].point);
         const std::vector<std::string>& barred = w.barred[c - w.first_candidate];
         if (std::isfinite(cost) &&
             std::find(barred.begin(), barred.end(), robot.name) != barred.end()) {

@@ -64,6 +64,12 @@ struct DeciderOptions {
   // reveal is left as unobservable. Off by default: the pockets it reveals are small and far
   // apart, so it lengthens runs much more than it adds coverage (docs/decisions.md).
   double narrow_view_range_m = 0.0;
+  // A frontier too narrow in the group's map is offered to a robot whose own map reaches it
+  // through known space, at that map's path cost: the navigator plans on the robot's own map,
+  // where a door is as wide as the robot saw it, while the group map lays its members' walls
+  // over each other, and a few centimetres of drift between two copies of a door frame can
+  // narrow it below the disc.
+  bool narrow_through_own_maps = true;
 };
 
 // The navigator's report of a robot (robot_status_t), in its own map frame.
@@ -199,14 +205,22 @@ class Decider {
   // Those a robot can look at from where its disc fits (only with narrow_view_range), with the
   // robots held back from each, go into `observable`; the rest are left as too narrow (or as
   // given up, where blacklisted).
+  // Those that a robot's own map reaches (narrow_through_own_maps) go there too, with that
+  // map's path cost per robot in `own_map_cost` (per robot of the input; empty for the others).
   struct NarrowFrontiers {
     std::vector<Frontier> observable;
     std::vector<std::vector<std::string>> barred;
+    std::vector<std::vector<double>> own_map_cost;  // per observable one
     std::vector<LeftFrontier> left;
   };
-  NarrowFrontiers FindNarrowFrontiers(const GroupWork& w, const std::vector<Eigen::Vector2d>& seeds,
+  NarrowFrontiers FindNarrowFrontiers(const GroupWork& w, const DecisionInput& input,
+                                      const std::vector<Eigen::Vector2d>& seeds,
                                       const std::vector<Blocked>& blocked,
                                       const std::vector<LeftFrontier>& known) const;
+  // Path costs (as FillPathCosts's) from each live robot of the group to each target (group
+  // frame) on the robot's own map; kUnreachable where that map does not reach it.
+  std::vector<std::vector<double>> OwnMapCosts(const GroupWork& w, const DecisionInput& input,
+                                               const std::vector<Eigen::Vector2d>& targets) const;
   // Moves the candidates that no live robot reaches, and that are not held back from one that
   // does, from the offered frontiers to the left ones.
   void LeaveUnreached(const std::vector<GroupWork>& work, const DecisionInput& input,

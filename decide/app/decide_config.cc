@@ -27,6 +27,7 @@ DecideProcessOptions ReadDecideOptions(Section& section) {
   section.OptionalNonNegative("adopt_grace", &d.adopt_grace_s, "s");
   section.OptionalNonNegative("relaxed_clearance", &d.relaxed_clearance_m, "m");
   section.OptionalNonNegative("narrow_view_range", &d.narrow_view_range_m, "m");
+  section.OptionalSwitch("narrow_through_own_maps", &d.narrow_through_own_maps);
   section.OptionalNonNegative("isolation_gain", &d.decision.isolation_gain, "m per m");
   section.OptionalPositive("isolation_cap", &d.decision.isolation_cap_m, "m");
   section.OptionalNonNegative("end_min_time", &d.end.min_time_s, "s");

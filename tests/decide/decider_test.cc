@@ -134,6 +134,38 @@ TEST_CASE("decider sends a robot through a door only relaxed clearance passes", 
   }
 }
 
+TEST_CASE("decider sends a robot through a gap its own map holds open, narrow in the group map",
+          "[decide]") {
+  // In the group map the gap between the room's halves is 4 cells (0.2 m): a teammate's
+  // copy of its jambs, merged a little off, narrows it below even the relaxed disc. Jade's
+  // own map has it as she saw it, 0.6 m wide. The door's frontier lies beyond, in the east.
+  OccupancyGrid group_map = SplitRoomWithDoor(false);
+  for (int y = 14; y <= 17; ++y) group_map.at(30, y) = kCellFree;
+  const OccupancyGrid own_map = SplitRoomWithDoor(true);
+  const MapGroup group{"Jade", group_map, {{"Jade", Rigid2::Identity(), &own_map}}};
+  for (const bool through_own : {true, false}) {
+    DeciderOptions options = FastEnd();
+    options.narrow_through_own_maps = through_own;
+    Decider decider({"Jade"}, options);
+    decider.ReportPose("Jade", Rigid2(0.5, 0.75, 0.0), 0.0);
+    decider.ReportStatus("Jade", Report(NavState::kStopped), 0.0);
+    const RoundResult round = decider.Decide(0.0, {group});
+    INFO("through own maps: " << through_own);
+    REQUIRE(round.frontiers.size() == 1);
+    const TargetCommand* cmd = CommandFor(round, "Jade");
+    if (through_own) {
+      REQUIRE(cmd);
+      CHECK_FALSE(cmd->cancel);
+      CHECK(cmd->point.x() > 1.5);  // beyond the gap, at the door
+      CHECK(round.frontiers[0].left.empty());
+    } else {
+      CHECK((cmd == nullptr || cmd->cancel));
+      REQUIRE_FALSE(round.frontiers[0].left.empty());
+      CHECK(round.frontiers[0].left[0].reason == LeftReason::kTooNarrow);
+    }
+  }
+}
+
 TEST_CASE("decider clears a robot's trail, so walls misplaced on it do not shut it in",
           "[decide]") {
   // Jade came into the room's west half through the gap; in the group's map a teammate's
