@@ -68,8 +68,9 @@ struct DeciderOptions {
   // through known space, at that map's path cost: the navigator plans on the robot's own map,
   // where a door is as wide as the robot saw it, while the group map lays its members' walls
   // over each other, and a few centimetres of drift between two copies of a door frame can
-  // narrow it below the disc.
-  bool narrow_through_own_maps = true;
+  // narrow it below the disc. Off by default: on ut_gdc3_despeckled (tuning) the run went on
+  // past its old end with a robot switching between two such targets (docs/decisions.md).
+  bool narrow_through_own_maps = false;
 };
 
 // The navigator's report of a robot (robot_status_t), in its own map frame.

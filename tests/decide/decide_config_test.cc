@@ -24,7 +24,7 @@ TEST_CASE("decide options: an empty section gives the defaults") {
   CHECK(read.decider.status_timeout_s == defaults.decider.status_timeout_s);
   CHECK(read.decider.end.confirm_rounds == defaults.decider.end.confirm_rounds);
   CHECK(read.decider.narrow_view_range_m == 0.0);
-  CHECK(read.decider.narrow_through_own_maps);
+  CHECK_FALSE(read.decider.narrow_through_own_maps);
   CHECK(read.decider.decision.isolation_gain == 0.0);
 }
 
@@ -33,7 +33,7 @@ TEST_CASE("decide options: keys reach their fields") {
       "{policy: nearest, period: 2, min_frontier_size: 0.6, status_timeout: 4,"
       " blacklist_ttl: 30, adopt_grace: 2, end_min_time: 5, end_confirm_rounds: 2,"
       " narrow_view_range: 1.5, isolation_gain: 2, isolation_cap: 6, clear_robot_trail: 20,"
-      " narrow_through_own_maps: false}");
+      " narrow_through_own_maps: true}");
   CHECK(o.decider.policy == Policy::kNearest);
   CHECK(o.period_s == 2.0);
   CHECK(o.decider.frontiers.min_size_m == 0.6);
@@ -46,7 +46,7 @@ TEST_CASE("decide options: keys reach their fields") {
   CHECK(o.decider.decision.isolation_gain == 2.0);
   CHECK(o.decider.decision.isolation_cap_m == 6.0);
   CHECK(o.decider.clear_robot_trail_m == 20.0);
-  CHECK_FALSE(o.decider.narrow_through_own_maps);
+  CHECK(o.decider.narrow_through_own_maps);
 }
 
 TEST_CASE("decide options: a typo or a bad value names the file and key") {
