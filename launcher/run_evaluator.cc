@@ -75,7 +75,6 @@ RunEvaluator::RunEvaluator(const OccupancyGrid& floor_plan,
   const int w = geometry_.width, h = geometry_.height;
   reachable_.reserve(reachable_index_.size());
   for (const int i : reachable_index_) reachable_.push_back(geometry_.CellCenter(i % w, i / w));
-  wall_.resize(geometry_.NumCells());
   // Distance to the nearest wall cell (a wall is occupied, or unknown when that is a wall).
   cv::Mat not_wall(h, w, CV_8UC1);
   for (int y = 0; y < h; ++y) {
@@ -83,7 +82,6 @@ RunEvaluator::RunEvaluator(const OccupancyGrid& floor_plan,
       const int8_t v = floor_plan.at(x, y);
       const bool wall = v >= 50 || (options.unknown_is_wall && v < 0);
       not_wall.at<uint8_t>(y, x) = wall ? 0 : 255;
-      wall_[geometry_.Index(x, y)] = wall ? 1 : 0;
     }
   }
   cv::Mat distance;
@@ -202,11 +200,11 @@ cv::Mat RunEvaluator::CoverageImage(const std::vector<PlacedGrid>& maps) const {
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < geometry_.width; ++x) {
       const size_t i = geometry_.Index(x, y);
-      cv::Vec3b colour(255, 255, 255);                       // BGR: not reachable
-      if (wall_[i]) colour = cv::Vec3b(0, 0, 0);             // a wall
-      if (state[i] == 1) colour = cv::Vec3b(170, 225, 170);  // reachable, known
-      if (state[i] == 2) colour = cv::Vec3b(40, 40, 230);    // reachable, unknown
-      image.at<cv::Vec3b>(h - 1 - y, x) = colour;            // row 0 is the plan's north edge
+      cv::Vec3b colour(255, 255, 255);                             // BGR: not reachable
+      if (wall_distance_[i] == 0.0f) colour = cv::Vec3b(0, 0, 0);  // a wall: no distance to one
+      if (state[i] == 1) colour = cv::Vec3b(170, 225, 170);        // reachable, known
+      if (state[i] == 2) colour = cv::Vec3b(40, 40, 230);          // reachable, unknown
+      image.at<cv::Vec3b>(h - 1 - y, x) = colour;                  // row 0 is the plan's north edge
     }
   }
   return image;

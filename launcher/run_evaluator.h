@@ -77,7 +77,6 @@ class RunEvaluator {
   GridGeometry geometry_;
   std::vector<Eigen::Vector2d> reachable_;       // world centres of reachable free cells
   std::vector<int> reachable_index_;             // their floor-plan cell indices, same order
-  std::vector<uint8_t> wall_;                    // per floor-plan cell: a wall to the simulator
   std::vector<Eigen::Vector2d> connected_free_;  // world centres of free cells joined to a start
   std::vector<float> wall_distance_;             // per floor-plan cell, m (distance transform)
 };
