@@ -3,6 +3,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -73,14 +74,54 @@ int NodeVariable(const OptimizationProblem& problem, int node) {
   return node >= problem.first_free_node ? 3 * (node - problem.first_free_node) : -1;
 }
 
+// Sums the terms into the Hessian's values, in the pattern HessianPattern made. The first
+// iteration of an optimisation looks each entry up (a binary search in its column) and
+// records where it went; the later ones add the same terms, in the same order, at the
+// recorded places, so that the sums are the same to the bit.
+class HessianAccumulator {
+ public:
+  explicit HessianAccumulator(std::vector<int>* slots) : slots_(*slots) { slots_.clear(); }
+
+  // Zeroes the values and starts an iteration; after the first, it replays the slots.
+  void Begin(Eigen::SparseMatrix<double>* hessian) {
+    hessian_ = hessian;
+    values_ = hessian->valuePtr();
+    std::fill_n(values_, hessian->nonZeros(), 0.0);
+    replaying_ = recorded_;
+    recorded_ = true;
+    next_ = 0;
+  }
+
+  void Add(int row, int col, double value) {
+    if (!replaying_) {
+      const int* rows = hessian_->innerIndexPtr();
+      const int* first = rows + hessian_->outerIndexPtr()[col];
+      const int* last = rows + hessian_->outerIndexPtr()[col + 1];
+      const int* entry = std::lower_bound(first, last, row);
+      assert(entry != last && *entry == row);  // HessianPattern holds every term's entry
+      slots_.push_back(static_cast<int>(entry - rows));
+    }
+    assert(next_ < slots_.size());  // a replay adds the terms the first iteration recorded
+    values_[slots_[next_++]] += value;
+  }
+
+ private:
+  std::vector<int>& slots_;
+  Eigen::SparseMatrix<double>* hessian_ = nullptr;
+  double* values_ = nullptr;
+  bool recorded_ = false;
+  bool replaying_ = false;
+  size_t next_ = 0;
+};
+
 // The Hessian is symmetric and SimplicialLDLT reads its lower triangle only: blocks are
-// added there, into the pattern HessianPattern made.
+// added there.
 template <int Rows, int Cols>
 void AddLowerBlock(int row, int col, const Eigen::Matrix<double, Rows, Cols>& block,
-                   Eigen::SparseMatrix<double>* hessian) {
+                   HessianAccumulator* hessian) {
   for (int c = 0; c < Cols; ++c) {
     for (int r = 0; r < Rows; ++r) {
-      if (row + r >= col + c) hessian->coeffRef(row + r, col + c) += block(r, c);
+      if (row + r >= col + c) hessian->Add(row + r, col + c, block(r, c));
     }
   }
 }
@@ -129,7 +170,7 @@ void HessianPattern(const std::vector<PoseConstraint>& constraints,
 void AddConstraintTerms(const std::vector<PoseConstraint>& constraints,
                         const std::vector<Rigid2>& poses, const OptimizationProblem& problem,
                         double robust_scale, Eigen::VectorXd* gradient,
-                        Eigen::SparseMatrix<double>* hessian) {
+                        HessianAccumulator* hessian) {
   for (const int k : problem.constraints) {
     const PoseConstraint& c = constraints[k];
     const Linearisation l = Linearise(poses[c.from], poses[c.to], c.relative);
@@ -175,7 +216,7 @@ void AddLineObservationTerms(const std::vector<LineObservation>& observations,
                              const std::vector<Rigid2>& poses, const std::vector<GraphLine>& lines,
                              const OptimizationProblem& problem, double robust_scale,
                              const std::vector<double>* held_weights, Eigen::VectorXd* gradient,
-                             Eigen::SparseMatrix<double>* hessian) {
+                             HessianAccumulator* hessian) {
   for (size_t n = 0; n < problem.observations.size(); ++n) {
     const LineObservation& o = observations[problem.observations[n]];
     const LineLinearisation l = LineariseLine(poses[o.node], lines[o.line], o);
@@ -330,14 +371,15 @@ PoseGraphSummary PoseGraph::Optimize(int first_free_node) {
   }
   const std::vector<double>* line_weights =
       options_.line_weights_per_iteration ? nullptr : &held_line_weights;
+  HessianAccumulator terms(&hessian_slots_);
   for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
-    std::fill_n(hessian.valuePtr(), hessian.nonZeros(), 0.0);
+    terms.Begin(&hessian);
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(size);
-    AddConstraintTerms(constraints_, poses_, problem, options_.robust_scale, &gradient, &hessian);
+    AddConstraintTerms(constraints_, poses_, problem, options_.robust_scale, &gradient, &terms);
     AddLineObservationTerms(line_observations_, poses_, lines_, problem, options_.robust_scale,
-                            line_weights, &gradient, &hessian);
+                            line_weights, &gradient, &terms);
     // A tiny damping keeps a node that no constraint reaches solvable.
-    for (int i = 0; i < size; ++i) hessian.coeffRef(i, i) += 1e-9;
+    for (int i = 0; i < size; ++i) terms.Add(i, i, 1e-9);
     if (iteration == 0) solver.analyzePattern(hessian);
     solver.factorize(hessian);
     if (solver.info() != Eigen::Success) break;

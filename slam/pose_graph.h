@@ -120,6 +120,7 @@ class PoseGraph {
   // megabytes afresh.
   std::vector<Eigen::Triplet<double>> hessian_entries_;
   Eigen::SparseMatrix<double> hessian_;
+  std::vector<int> hessian_slots_;  // where each Hessian term goes in hessian_'s values
 };
 
 }  // namespace slam
