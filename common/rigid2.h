@@ -49,6 +49,22 @@ class Rigid2 {
   double angle_;
 };
 
+// One Rigid2 applied to many points. Rigid2's operator* takes the sine and cosine of its
+// angle at every point; this takes them once, and gives the same points to the bit.
+class PointTransform {
+ public:
+  explicit PointTransform(const Rigid2& transform)
+      : rotation_(transform.rotation().toRotationMatrix()), translation_(transform.translation()) {}
+
+  Eigen::Vector2d operator()(const Eigen::Vector2d& point) const {
+    return rotation_ * point + translation_;
+  }
+
+ private:
+  Eigen::Matrix2d rotation_;
+  Eigen::Vector2d translation_;
+};
+
 }  // namespace mrslam
 
 #endif  // MRSLAM_COMMON_RIGID2_H_

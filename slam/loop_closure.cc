@@ -22,8 +22,9 @@ void ScoreOnFinestLevel(const MultiResolutionMap& submap,
   const double finest_inv = 1.0 / finest.resolution();
   double sum = 0.0;
   int inside = 0;
+  const PointTransform to_submap(pose);
   for (const Eigen::Vector2d& p : points) {
-    const Eigen::Vector2d q = pose * p;
+    const Eigen::Vector2d q = to_submap(p);
     double value, du, dv;
     const int cx = static_cast<int>(std::floor(q.x() * finest_inv));
     const int cy = static_cast<int>(std::floor(q.y() * finest_inv));

@@ -237,18 +237,19 @@ void SlamProcessor::BeamsToMapFrame(const std::vector<Eigen::Vector2d>& hits,
   hits_map_.clear();
   miss_ends_map_.clear();
   no_return_map_.clear();
+  const PointTransform to_map(pose);
   for (const Eigen::Vector2d& p : hits) {
     const double range = p.norm();
     if (range > options_.max_insert_range) {
-      no_return_map_.push_back(pose * (p * (options_.max_insert_range / range)));
+      no_return_map_.push_back(to_map(p * (options_.max_insert_range / range)));
       continue;
     }
-    hits_map_.push_back(pose * p);
+    hits_map_.push_back(to_map(p));
     const double margin = options_.miss_margin_constant + options_.miss_margin_fraction * range;
     const double shortened = std::max(0.0, range - margin) / std::max(range, 1e-9);
-    miss_ends_map_.push_back(pose * (shortened * p));
+    miss_ends_map_.push_back(to_map(shortened * p));
   }
-  for (const Eigen::Vector2d& p : no_returns) no_return_map_.push_back(pose * p);
+  for (const Eigen::Vector2d& p : no_returns) no_return_map_.push_back(to_map(p));
 }
 
 void SlamProcessor::AddNode(const Rigid2& pose) {
