@@ -549,13 +549,11 @@ bool RunMonitor::WriteCoverageMap(const std::string& png_path) const {
   if (!evaluator_) return false;
   cv::Mat image = evaluator_->CoverageImage(TeamMaps());
   const GridGeometry& g = evaluator_->geometry();
-  const nlohmann::json frontiers = FrontiersJson();
-  if (frontiers.is_object()) {
-    for (const auto& f : frontiers["left_items"]) {
-      const Eigen::Vector2d cell =
-          (Eigen::Vector2d(f["world_x"].get<double>(), f["world_y"].get<double>()) - g.origin) /
-          g.resolution;
-      const cv::Point centre(static_cast<int>(cell.x()), g.height - 1 - static_cast<int>(cell.y()));
+  for (const auto& [map, set] : LatestFrontierSets()) {
+    const Rigid2 world = WorldFromMap(map);
+    for (const LeftFrontier& f : set->left) {
+      const Eigen::Vector2i cell = g.CellOf(world * f.position);
+      const cv::Point centre(cell.x(), g.height - 1 - cell.y());
       cv::circle(image, centre, std::max(3, g.width / 200), cv::Scalar(200, 90, 0), 1, cv::LINE_AA);
     }
   }
@@ -726,10 +724,20 @@ Rigid2 RunMonitor::WorldFromMap(const std::string& map) const {
   return world;
 }
 
-nlohmann::json RunMonitor::FrontiersJson() const {
-  if (frontier_sets_.empty()) return nullptr;  // no decide in this run (wander, log robots)
+std::vector<std::pair<std::string, const RunMonitor::FrontierSet*>> RunMonitor::LatestFrontierSets()
+    const {
   int64_t newest = 0;
   for (const auto& [map, set] : frontier_sets_) newest = std::max(newest, set.utime);
+  std::vector<std::pair<std::string, const FrontierSet*>> latest;
+  for (const auto& [map, set] : frontier_sets_) {
+    if (set.utime == newest) latest.emplace_back(map, &set);
+  }
+  return latest;
+}
+
+nlohmann::json RunMonitor::FrontiersJson() const {
+  if (frontier_sets_.empty()) return nullptr;  // no decide in this run (wander, log robots)
+  const auto latest = LatestFrontierSets();
   int offered = 0;
   nlohmann::json by_reason = nlohmann::json::object();
   nlohmann::json items = nlohmann::json::array();
@@ -737,11 +745,10 @@ nlohmann::json RunMonitor::FrontiersJson() const {
   for (const auto& [robot, track] : tracks_) {
     if (track.has_map) resolution = track.map.resolution();
   }
-  for (const auto& [map, set] : frontier_sets_) {
-    if (set.utime != newest) continue;  // a robot alone before it merged: an older round
-    offered += set.offered;
+  for (const auto& [map, set] : latest) {
+    offered += set->offered;
     const Rigid2 world = WorldFromMap(map);
-    for (const LeftFrontier& f : set.left) {
+    for (const LeftFrontier& f : set->left) {
       const Eigen::Vector2d w = world * f.position;
       by_reason[f.reason] = by_reason.value(f.reason, 0) + 1;
       items.push_back({{"map", map},
@@ -758,7 +765,7 @@ nlohmann::json RunMonitor::FrontiersJson() const {
           {"left", items.size()},
           {"left_by_reason", by_reason},
           {"left_items", items},
-          {"time_s", newest * 1e-6}};
+          {"time_s", latest.front().second->utime * 1e-6}};
 }
 
 nlohmann::json RunMonitor::MessagesJson() const {

@@ -192,6 +192,9 @@ class RunMonitor {
     std::vector<LeftFrontier> left;
   };
   std::map<std::string, FrontierSet> frontier_sets_;
+  // The sets of decide's latest round, by map: a robot alone before it merged holds an older
+  // one. The caller holds mutex_.
+  std::vector<std::pair<std::string, const FrontierSet*>> LatestFrontierSets() const;
   std::vector<CoverageSample> coverage_;
   double next_coverage_s_ = 0.0;
   std::vector<double> merge_times_ms_;
