@@ -5,6 +5,25 @@
 #include <optional>
 
 namespace mrslam::decide {
+namespace {
+
+// Path costs as the navigator plans: the wavefront with the disc, and for a robot that
+// reaches none of the targets, again with the relaxed clearance. `relaxed_map` gives that
+// cost map when it is first needed, or null when there is none to try.
+template <typename RelaxedMap>
+void NavigatorWavefront(const nav::CostMap& disc_map, RelaxedMap relaxed_map,
+                        const Eigen::Vector2d& from, const std::vector<Eigen::Vector2d>& targets,
+                        const nav::GridPlannerOptions& wavefront, nav::DistanceField* field) {
+  nav::ComputeDistanceField(disc_map, from, wavefront, &targets, field);
+  const bool reaches_none = std::none_of(
+      targets.begin(), targets.end(), [&](const auto& t) { return std::isfinite(field->At(t)); });
+  if (!reaches_none || targets.empty()) return;
+  if (const nav::CostMap* relaxed = relaxed_map()) {
+    nav::ComputeDistanceField(*relaxed, from, wavefront, &targets, field);
+  }
+}
+
+}  // namespace
 
 const char* LeftReasonName(LeftReason reason) {
   switch (reason) {
@@ -386,17 +405,15 @@ std::vector<std::vector<double>> Decider::OwnMapCosts(
         nav::FreeOccupiedNear(*member->own_map, {position}, options_.clear_robot_footprint_m);
     std::vector<Eigen::Vector2d> own_targets;
     for (const Eigen::Vector2d& t : targets) own_targets.push_back(group_to_own * t);
-    const auto reaches_any = [&](const nav::DistanceField& field) {
-      return std::any_of(own_targets.begin(), own_targets.end(),
-                         [&](const Eigen::Vector2d& t) { return std::isfinite(field.At(t)); });
+    std::optional<nav::CostMap> relaxed;
+    const auto relaxed_map = [&]() -> const nav::CostMap* {
+      if (options_.relaxed_clearance_m <= 0.0) return nullptr;
+      relaxed = nav::BuildCostMap(grid, RelaxedCostMapOptions());
+      return &*relaxed;
     };
-    // As the navigator plans: with the disc first, then with the relaxed clearance.
-    nav::DistanceField field = nav::ComputeDistanceField(nav::BuildCostMap(grid, options_.cost_map),
-                                                         position, wavefront, &own_targets);
-    if (!reaches_any(field) && options_.relaxed_clearance_m > 0.0) {
-      field = nav::ComputeDistanceField(nav::BuildCostMap(grid, RelaxedCostMapOptions()), position,
-                                        wavefront, &own_targets);
-    }
+    nav::DistanceField field;
+    NavigatorWavefront(nav::BuildCostMap(grid, options_.cost_map), relaxed_map, position,
+                       own_targets, wavefront, &field);
     for (size_t k = 0; k < own_targets.size(); ++k) {
       const float cost = field.At(own_targets[k]);
       if (std::isfinite(cost)) costs[v][k] = cost;
@@ -448,15 +465,12 @@ std::vector<bool> Decider::FillPathCosts(const std::vector<GroupWork>& work,
     for (const int v : w.views) {
       const RobotView& robot = input->robots[v];
       if (robot.state == NavState::kFailure) continue;
-      nav::ComputeDistanceField(w.cost_map, robot.position, wavefront, &targets, &field);
-      // A robot that reaches none of them tries the navigator's relaxed clearance.
-      const bool reaches_none = std::none_of(targets.begin(), targets.end(), [&](const auto& t) {
-        return std::isfinite(field.At(t));
-      });
-      if (reaches_none && !targets.empty() && !w.relaxed && options_.relaxed_clearance_m > 0.0) {
+      const auto relaxed_map = [&]() -> const nav::CostMap* {
+        if (w.relaxed || options_.relaxed_clearance_m <= 0.0) return nullptr;
         if (!relaxed) relaxed = nav::BuildCostMap(w.grid, RelaxedCostMapOptions());
-        nav::ComputeDistanceField(*relaxed, robot.position, wavefront, &targets, &field);
-      }
+        return &*relaxed;
+      };
+      NavigatorWavefront(w.cost_map, relaxed_map, robot.position, targets, wavefront, &field);
       for (int c = w.first_candidate; c < w.first_candidate + w.num_candidates; ++c) {
         double& cost = input->cost[v][c];
         const size_t i = static_cast<size_t>(c - w.first_candidate);
