@@ -105,21 +105,17 @@ double RunEvaluator::ConnectedFreeCoverage(const std::vector<PlacedGrid>& maps) 
 
 namespace {
 
-// Looks up the placed maps at world points. Each map's rotation is a matrix once: Rigid2's
-// operator* takes a sine and a cosine per point, which was most of the launcher's CPU. The
-// same products, so the same cells.
+// Looks up the placed maps at world points. Each map's rotation is a matrix once
+// (PointTransform): Rigid2's operator* takes a sine and a cosine per point, which was most of
+// the launcher's CPU. The same products, so the same cells.
 class PlacedMapLookup {
  public:
   explicit PlacedMapLookup(const std::vector<PlacedGrid>& maps) : maps_(maps) {
-    for (const auto& m : maps) {
-      const Rigid2 world_to_grid = m.grid_to_world.inverse();
-      rotation_.push_back(world_to_grid.rotation().toRotationMatrix());
-      translation_.push_back(world_to_grid.translation());
-    }
+    for (const auto& m : maps) world_to_grid_.emplace_back(m.grid_to_world.inverse());
   }
   bool Known(size_t map, const Eigen::Vector2d& world) const {
     const OccupancyGrid& grid = *maps_[map].grid;
-    const Eigen::Vector2i c = grid.geometry.CellOf(rotation_[map] * world + translation_[map]);
+    const Eigen::Vector2i c = grid.geometry.CellOf(world_to_grid_[map](world));
     return grid.ValueOr(c.x(), c.y()) >= 0;
   }
   bool KnownByAny(const Eigen::Vector2d& world, size_t except = SIZE_MAX) const {
@@ -131,8 +127,7 @@ class PlacedMapLookup {
 
  private:
   const std::vector<PlacedGrid>& maps_;
-  std::vector<Eigen::Matrix2d> rotation_;
-  std::vector<Eigen::Vector2d> translation_;
+  std::vector<PointTransform> world_to_grid_;
 };
 
 }  // namespace
